@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(hotbed VERSION 0.1.0 LANGUAGES C CXX)
+
+# One build for the engine, the clients, the tests and the benchmarks.
+option(HOTBED_OPENMP "Parallelise the engine with OpenMP" ON)
+option(HOTBED_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(HOTBED_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# -ffp-contract=off keeps results independent of whether the compiler fuses multiply-adds.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+find_package(Protobuf REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(spdlog REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+if(HOTBED_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+add_subdirectory(proto)
+add_subdirectory(src/hotbed)
+add_subdirectory(client)
+if(HOTBED_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HOTBED_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

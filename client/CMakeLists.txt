@@ -1,0 +1,4 @@
+# The hotbed command-line client. `hotbed run` drives the engine locally.
+file(GLOB HOTBED_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(hotbed ${HOTBED_CLI_SOURCES})
+target_link_libraries(hotbed PRIVATE hotbed_engine CLI11::CLI11)

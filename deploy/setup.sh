@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages hotbed builds and runs with; installs nothing already present.
+set -euo pipefail
+packages=(cmake g++ make libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
+          libeigen3-dev libhdf5-dev libspdlog-dev libgtest-dev libcli11-dev libsqlitecpp-dev
+          libbenchmark-dev python3-grpcio python3-protobuf python3-h5py python3-numpy
+          python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}"
+fi

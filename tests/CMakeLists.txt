@@ -1,0 +1,25 @@
+# One executable per test file; the folder is the CTest label (unit, physics, service, slow).
+# A file named <module>_<what>.cpp links only hotbed_<module> (so a module's tests build
+# without the rest); any other name links the whole engine.
+find_package(GTest REQUIRED)
+foreach(tier unit physics service slow)
+  file(GLOB tier_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/*.cpp)
+  foreach(source ${tier_sources})
+    get_filename_component(stem ${source} NAME_WE)
+    string(REGEX REPLACE "_.*" "" module ${stem})
+    set(target ${tier}_${stem})
+    add_executable(${target} ${source})
+    if(TARGET hotbed_${module})
+      target_link_libraries(${target} PRIVATE hotbed_${module})
+    else()
+      target_link_libraries(${target} PRIVATE hotbed_engine)
+    endif()
+    target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${target} PRIVATE
+      HOTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      HOTBED_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    add_test(NAME ${tier}.${stem} COMMAND ${target})
+    set_tests_properties(${tier}.${stem} PROPERTIES LABELS ${tier}
+                         ENVIRONMENT "OMP_NUM_THREADS=2")
+  endforeach()
+endforeach()

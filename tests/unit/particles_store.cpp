@@ -1,0 +1,33 @@
+// ParticleStore: masses and inertia from radius and density; field listing.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "hotbed/core/constants.h"
+#include "hotbed/particles/particle_store.h"
+
+using hotbed::Vec3;
+using hotbed::particles::ParticleStore;
+
+TEST(ParticleStore, MassAndInertiaOfPaperSpheres) {
+  ParticleStore p;
+  p.add(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.5e-3, 920.0, 368.15, 0);
+  p.add(Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.4e-3, 920.0, 368.15, 0);
+  // PHYSICS.md §8: 4.817e-7 kg and 2.466e-7 kg.
+  EXPECT_NEAR(p.mass[0], 4.817e-7, 0.0005e-7);
+  EXPECT_NEAR(p.mass[1], 2.466e-7, 0.0005e-7);
+  EXPECT_DOUBLE_EQ(p.inertia[0], 0.4 * p.mass[0] * 0.25e-6);
+  EXPECT_EQ(p.body[0], -1);
+}
+
+TEST(ParticleStore, ListsEveryFieldOnce) {
+  ParticleStore p;
+  p.resize(3);
+  std::vector<std::string> names;
+  p.for_each_field([&](const char* name, auto span) {
+    names.emplace_back(name);
+    EXPECT_EQ(span.size(), 3u) << name;
+  });
+  EXPECT_EQ(names.size(), 11u);
+}
