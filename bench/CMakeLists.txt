@@ -1,8 +1,4 @@
 # Benchmarks measure; tests never assert on wall time.
-find_package(benchmark REQUIRED)
-file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-foreach(source ${bench_sources})
-  get_filename_component(stem ${source} NAME_WE)
-  add_executable(bench_${stem} ${source})
-  target_link_libraries(bench_${stem} PRIVATE hotbed_engine benchmark::benchmark)
-endforeach()
+# dem_reference: the peers' reference bed (../shared/bench), one line per measurement.
+add_executable(dem_reference dem_reference.cpp)
+target_link_libraries(dem_reference PRIVATE hotbed_engine)

@@ -1,2 +1,15 @@
-// placeholder replaced below
-int main() { return 0; }
+// hotbed: the command-line client. `hotbed run` runs a case locally with the engine.
+
+#include <CLI/CLI.hpp>
+
+#include "run_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hotbed: CFD-DEM simulation of agglomeration in hot fluidized beds"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(HOTBED_VERSION));
+  int exit_code = 0;
+  hotbed::cli::add_run_command(app, exit_code);
+  CLI11_PARSE(app, argc, argv);
+  return exit_code;
+}

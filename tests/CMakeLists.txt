@@ -15,6 +15,7 @@ foreach(tier unit physics service slow)
       target_link_libraries(${target} PRIVATE hotbed_engine)
     endif()
     target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(${target} PRIVATE
       HOTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       HOTBED_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

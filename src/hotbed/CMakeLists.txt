@@ -24,7 +24,7 @@ endif()
 
 hotbed_module(core DEPS hotbed_base)
 hotbed_module(params DEPS hotbed_core)
-hotbed_module(particles DEPS hotbed_core)
+hotbed_module(particles DEPS hotbed_params)
 hotbed_module(neighbor DEPS hotbed_particles)
 hotbed_module(contact DEPS hotbed_params hotbed_particles hotbed_neighbor)
 hotbed_module(bodies DEPS hotbed_particles)
@@ -32,7 +32,8 @@ hotbed_module(io DEPS hotbed_particles hotbed_bodies hdf5::hdf5_cpp hdf5::hdf5)
 if(TARGET hotbed_proto)
   hotbed_module(case DEPS hotbed_params hotbed_proto)
 endif()
-hotbed_module(sim DEPS hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
+hotbed_module(stats DEPS hotbed_particles hotbed_contact hotbed_bodies)
+hotbed_module(sim DEPS hotbed_stats hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
                        hotbed_bodies hotbed_io spdlog::spdlog)
 
 add_library(hotbed_engine INTERFACE)

@@ -17,7 +17,7 @@ struct FieldError {
 /// A failure: a summary plus, for input problems, every field at fault.
 struct Error {
   std::string message;
-  std::vector<FieldError> fields;
+  std::vector<FieldError> fields = {};
 
   /// All field errors as lines "field: message" after the summary.
   std::string to_string() const {

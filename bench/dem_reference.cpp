@@ -1,0 +1,56 @@
+// DEM throughput on the peers' reference bed (shared/bench/README.md): 5000 spheres read from
+// a LAMMPS data file, kn = 800 N/m, e = 0.9, μ = 0.3, kt = 2/7 kn, no tangential dashpot,
+// dt = 5e-7 s, five walls, gravity, skin 1e-4 m. Times the stepping loop only (as LAMMPS'
+// "Loop time") and prints: hotbed <phase> <threads> <particle_steps_per_s>
+// plus, on stderr, neighbour builds and contacts per particle for comparison with the peers.
+//
+// usage: dem_reference PHASE DATA_FILE STEPS THREADS
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "hotbed/core/timer.h"
+#include "hotbed/particles/insertion.h"
+#include "hotbed/sim/dem_stepper.h"
+#include "hotbed/sim/run.h"
+#include "hotbed/stats/frame_stats.h"
+
+using namespace hotbed;
+
+int main(int argc, char** argv) {
+  if (argc != 5) {
+    std::fprintf(stderr, "usage: %s PHASE DATA_FILE STEPS THREADS\n", argv[0]);
+    return 2;
+  }
+  const std::string phase = argv[1];
+  const long steps = std::strtol(argv[3], nullptr, 10);
+  const int threads = sim::resolve_threads(std::atoi(argv[4]));
+
+  params::CaseParams p;
+  p.gas.enabled = p.energy.enabled = p.bridges.enabled = p.settling.enabled = false;
+  p.contact.tangential_damping_ratio = 0.0;
+  p.insertion.kind = params::InsertionKind::kFile;
+  p.insertion.file = argv[2];
+  sim::SimulationState s(Vec3::Zero(), Vec3(p.geometry.width, p.geometry.thickness,
+                                            p.geometry.height),
+                         p.numerics.neighbor_skin);
+  if (Status st = particles::insert_particles(p, s.particles, ""); !st.ok()) {
+    std::fprintf(stderr, "%s\n", st.error().to_string().c_str());
+    return 1;
+  }
+  sim::DemStepper stepper(p, threads);
+  stepper.prepare(s);
+  const auto builds_before = s.neighbors.builds();
+  WallTimer timer;
+  for (long k = 0; k < steps; ++k) stepper.step(s);
+  const double seconds = timer.seconds();
+  const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.wall_touching, 2);
+  const double n = static_cast<double>(s.particles.size());
+  std::printf("hotbed %s %d %.0f\n", phase.c_str(), threads, n * steps / seconds);
+  std::fprintf(stderr, "# hotbed %s threads=%d loop=%.3fs builds=%lld contacts/particle=%.3f\n",
+               phase.c_str(), threads, seconds,
+               static_cast<long long>(s.neighbors.builds() - builds_before),
+               2.0 * frame.contacts / n);
+  return 0;
+}

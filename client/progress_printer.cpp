@@ -1,0 +1,90 @@
+#include "progress_printer.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hotbed::cli {
+
+std::string format_duration(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = std::lround(seconds);
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%lds", s);
+  return buf;
+}
+
+ProgressPrinter::ProgressPrinter(bool json, std::FILE* out)
+    : json_(json), live_(!json && isatty(fileno(out))), out_(out) {}
+
+void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& p) {
+  const double done = p.total_steps > 0 ? static_cast<double>(p.step) / p.total_steps : 1.0;
+  const double remaining_steps = static_cast<double>(p.total_steps - p.step);
+  const double steps_per_second =
+      p.wall_seconds > 0 && p.step > 0 ? p.particle_steps_per_second : 0.0;
+  if (json_) {
+    std::fprintf(out_,
+                 "{\"event\":\"frame\",\"time_s\":%.6g,\"step\":%lld,\"total_steps\":%lld,"
+                 "\"phase\":\"%s\",\"contacts\":%lld,\"wall_contacts\":%lld,"
+                 "\"kinetic_energy_j\":%.6g,\"agglomerate_count\":%lld,"
+                 "\"particles_in_agglomerates\":%lld,\"largest_agglomerate\":%lld,"
+                 "\"mean_particle_temperature_k\":%.6g,\"particle_steps_per_s\":%.4g}\n",
+                 f.time, static_cast<long long>(p.step), static_cast<long long>(p.total_steps),
+                 f.phase == 0 ? "SETTLING" : "RUNNING", static_cast<long long>(f.contacts),
+                 static_cast<long long>(f.wall_contacts), f.kinetic_energy,
+                 static_cast<long long>(f.agglomerate_count),
+                 static_cast<long long>(f.particles_in_agglomerates),
+                 static_cast<long long>(f.largest_agglomerate), f.mean_particle_temperature,
+                 p.particle_steps_per_second);
+    std::fflush(out_);
+    return;
+  }
+  // ETA from the measured rate of this run: steps still to do at the steps per second so far.
+  double eta = 0.0;
+  if (p.step > 0 && p.wall_seconds > 0 && steps_per_second > 0)
+    eta = remaining_steps * p.wall_seconds / static_cast<double>(p.step);
+  constexpr int kBarWidth = 24;
+  const int filled = static_cast<int>(std::lround(done * kBarWidth));
+  std::string bar(filled, '#');
+  bar.resize(kBarWidth, '.');
+  std::fprintf(out_,
+               "%s[%s] %5.1f%%  t=%.4f/%.4f s  ETA %s  %s  contacts %lld  agglomerates %lld "
+               "(largest %lld, %lld spheres)  KE %.3g J",
+               live_ ? "\r" : "", bar.c_str(), 100.0 * done, p.time, p.end_time,
+               format_duration(eta).c_str(), f.phase == 0 ? "settling" : "running",
+               static_cast<long long>(f.contacts), static_cast<long long>(f.agglomerate_count),
+               static_cast<long long>(f.largest_agglomerate),
+               static_cast<long long>(f.particles_in_agglomerates), f.kinetic_energy);
+  if (live_) {
+    std::fprintf(out_, "\033[K");
+    line_open_ = true;
+  } else {
+    std::fprintf(out_, "\n");
+  }
+  std::fflush(out_);
+}
+
+void ProgressPrinter::on_log(const std::string& line) {
+  close();
+  if (json_) {
+    std::string escaped;
+    for (char c : line) {
+      if (c == '"' || c == '\\') escaped += '\\';
+      if (c == '\n') { escaped += "\\n"; continue; }
+      escaped += c;
+    }
+    std::fprintf(out_, "{\"event\":\"log\",\"line\":\"%s\"}\n", escaped.c_str());
+  } else {
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
+}
+
+void ProgressPrinter::close() {
+  if (line_open_) std::fprintf(out_, "\n");
+  line_open_ = false;
+}
+
+}  // namespace hotbed::cli

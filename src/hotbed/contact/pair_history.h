@@ -1,0 +1,48 @@
+#pragma once
+// Per-pair contact state, stored entry by entry beside the Verlet list (DESIGN.md §3) and
+// carried across neighbour rebuilds: a pair keeps its history as long as it stays in contact.
+// Fields: shear — tangential displacement δt [m]; contact_time — time in contact [s];
+// touching — 1 while the spheres overlap.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "hotbed/core/vec3.h"
+#include "hotbed/neighbor/verlet_list.h"
+
+namespace hotbed::contact {
+
+class PairHistory {
+ public:
+  std::vector<Vec3> shear;
+  std::vector<double> contact_time;
+  std::vector<std::uint8_t> touching;
+
+  std::size_t size() const { return touching.size(); }
+
+  /// Sizes the history for a list, every pair not touching.
+  void reset(std::size_t entries);
+
+  /// Moves the state of every touching pair from the old list layout to the new one. Pairs
+  /// that touch are always in both lists (they are closer than the cut-off).
+  void remap(const std::vector<std::int64_t>& old_offsets,
+             const std::vector<std::int32_t>& old_neighbors, const neighbor::VerletList& list);
+
+  /// Erases the history of entry k (the contact opened).
+  void clear(std::int64_t k) {
+    shear[k] = Vec3::Zero();
+    contact_time[k] = 0.0;
+    touching[k] = 0;
+  }
+
+  /// Visits every field with its name (for checkpoints).
+  template <typename Visitor>
+  void for_each_field(Visitor&& visit) {
+    visit("shear", std::span<Vec3>(shear));
+    visit("contact_time", std::span<double>(contact_time));
+    visit("touching", std::span<std::uint8_t>(touching));
+  }
+};
+
+}  // namespace hotbed::contact

@@ -1,0 +1,41 @@
+#pragma once
+// XDMF index of the particle snapshots in results.h5, so ParaView opens them as a time series.
+//
+// The document is XDMF 3 (also read by ParaView's XDMF 2 reader): one temporal collection
+// Grid holding one uniform Grid per snapshot, Polyvertex topology (one vertex per sphere),
+// XYZ geometry from /snapshots/NNNNNN/position and node attributes velocity (Vector), radius,
+// temperature and body (Scalar). Heavy data stays in the HDF5 file, named relative to the
+// .xmf file (Xdmf: http://www.xdmf.org/index.php/XDMF_Model_and_Format). ParaView 5.11's
+// "XDMF Reader" makes one vertex cell per sphere; its Xdmf3 readers load the points and arrays
+// without cells, which the Point Gaussian representation and the Glyph filter show.
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "hotbed/core/error.h"
+
+namespace hotbed::io {
+
+/// What the index needs to know about one snapshot.
+struct XdmfSnapshot {
+  int index = 0;                ///< snapshot number, 0 … 999999
+  double time_s = 0.0;          ///< simulated time [s]
+  std::uint64_t particles = 0;  ///< spheres in the snapshot
+};
+
+/// "/snapshots/NNNNNN" (six digits, zero padded) for snapshot `index`.
+std::string snapshot_group(int index);
+
+/// The XDMF document for `snapshots` (in the order given), whose datasets live in the HDF5
+/// file `h5_name`, relative to the document. Snapshots without particles are left out: they
+/// have nothing to show, and zero-sized DataItems are best kept away from the readers.
+std::string particle_xdmf(std::span<const XdmfSnapshot> snapshots, std::string_view h5_name);
+
+/// Writes `text` to `path` through a temporary file and a rename, so a reader never sees a
+/// half-written file.
+Status write_text_atomically(const std::filesystem::path& path, std::string_view text);
+
+}  // namespace hotbed::io

@@ -1,0 +1,177 @@
+#include "hotbed/sim/checkpoint.h"
+
+#include <span>
+#include <string_view>
+#include <system_error>
+#include <type_traits>
+
+#include "hotbed/io/hdf5_file.h"
+
+namespace hotbed::sim {
+
+namespace {
+
+using io::Hdf5File;
+
+// Eigen 4-vectors (quaternions) are stored as flat float64 datasets of 4 n values.
+template <typename T>
+auto as_storable(std::span<T> s) {
+  if constexpr (std::is_same_v<std::remove_const_t<T>, Eigen::Vector4d>) {
+    return std::span<const double>(s.data()->data(), s.size() * 4);
+  } else {
+    return std::span<const std::remove_const_t<T>>(s.data(), s.size());
+  }
+}
+
+template <typename Store>
+Status write_fields(Hdf5File& file, const std::string& group, Store& store) {
+  Status status;
+  store.for_each_field([&](std::string_view name, auto span) {
+    if (!status.ok()) return;
+    status = file.write(group + "/" + std::string(name), as_storable(span));
+  });
+  return status;
+}
+
+template <typename Store>
+Status read_fields(const Hdf5File& file, const std::string& group, Store& store) {
+  Status status;
+  store.for_each_field([&](std::string_view name, auto span) {
+    if (!status.ok()) return;
+    using Element = typename decltype(span)::element_type;
+    const std::string path = group + "/" + std::string(name);
+    if constexpr (std::is_same_v<Element, Eigen::Vector4d>) {
+      auto data = file.read<double>(path);
+      if (!data.ok()) { status = data.error(); return; }
+      if (data->size() != span.size() * 4) {
+        status = Error{path + ": expected " + std::to_string(span.size() * 4) + " values, got " +
+                       std::to_string(data->size())};
+        return;
+      }
+      for (std::size_t k = 0; k < span.size(); ++k)
+        span[k] = Eigen::Vector4d((*data)[4 * k], (*data)[4 * k + 1], (*data)[4 * k + 2],
+                                  (*data)[4 * k + 3]);
+    } else {
+      auto data = file.read<Element>(path);
+      if (!data.ok()) { status = data.error(); return; }
+      if (data->size() != span.size()) {
+        status = Error{path + ": expected " + std::to_string(span.size()) + " values, got " +
+                       std::to_string(data->size())};
+        return;
+      }
+      std::copy(data->begin(), data->end(), span.begin());
+    }
+  });
+  return status;
+}
+
+Result<std::size_t> length_of(const Hdf5File& file, const std::string& path) {
+  auto dims = file.dimensions(path);
+  if (!dims.ok()) return dims.error();
+  return dims->empty() ? std::size_t{0} : static_cast<std::size_t>((*dims)[0]);
+}
+
+}  // namespace
+
+Status write_checkpoint(const std::filesystem::path& path, SimulationState& state,
+                        const CheckpointInfo& info) {
+  const std::filesystem::path partial = path.string() + ".partial";
+  {
+    auto file = Hdf5File::create(partial);
+    if (!file.ok()) return file.error();
+    Hdf5File& f = *file;
+    for (const Status& s :
+         {f.set_attribute("/", "hotbed_version", std::string_view(HOTBED_VERSION)),
+          f.set_attribute("/", "case_json", std::string_view(info.case_json)),
+          f.set_attribute("/", "threads", static_cast<std::int64_t>(info.threads)),
+          f.set_attribute("/", "step", state.step), f.set_attribute("/", "time", state.time),
+          f.set_attribute("/", "frames_written", state.frames_written),
+          f.set_attribute("/", "snapshots_written", state.snapshots_written),
+          f.set_attribute("/", "merge_energy_loss", state.merge_energy_loss)})
+      if (!s.ok()) return s;
+    for (const Status& s :
+         {write_fields(f, "/particles", state.particles), write_fields(f, "/bodies", state.bodies),
+          write_fields(f, "/pairs", state.pairs),
+          f.write("/neighbors/offsets", std::span<const std::int64_t>(state.neighbors.offsets())),
+          f.write("/neighbors/neighbors",
+                  std::span<const std::int32_t>(state.neighbors.neighbors())),
+          f.write("/neighbors/positions_at_build",
+                  std::span<const Vec3>(state.neighbors.positions_at_build())),
+          f.write("/walls/shear", std::span<const Vec3>(state.wall_shear)),
+          f.write("/walls/touching", std::span<const std::uint8_t>(state.wall_touching))})
+      if (!s.ok()) return s;
+    if (Status s = f.close(); !s.ok()) return s;
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial, path, ec);
+  if (ec) return Error{"cannot move checkpoint into place at " + path.string() + ": " + ec.message()};
+  return {};
+}
+
+Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path,
+                                       SimulationState& state) {
+  auto file = Hdf5File::open(path);
+  if (!file.ok()) return file.error();
+  const Hdf5File& f = *file;
+  CheckpointInfo info;
+  auto case_json = f.read_attribute<std::string>("/", "case_json");
+  auto threads = f.read_attribute<std::int64_t>("/", "threads");
+  auto step = f.read_attribute<std::int64_t>("/", "step");
+  auto time = f.read_attribute<double>("/", "time");
+  auto frames = f.read_attribute<std::int64_t>("/", "frames_written");
+  auto snapshots = f.read_attribute<std::int64_t>("/", "snapshots_written");
+  auto merge_loss = f.read_attribute<double>("/", "merge_energy_loss");
+  for (const Error* e : {case_json.ok() ? nullptr : &case_json.error(),
+                         threads.ok() ? nullptr : &threads.error(),
+                         step.ok() ? nullptr : &step.error(), time.ok() ? nullptr : &time.error(),
+                         frames.ok() ? nullptr : &frames.error(),
+                         snapshots.ok() ? nullptr : &snapshots.error(),
+                         merge_loss.ok() ? nullptr : &merge_loss.error()})
+    if (e) return *e;
+  info.case_json = *case_json;
+  info.threads = static_cast<int>(*threads);
+  state.step = *step;
+  state.time = *time;
+  state.frames_written = *frames;
+  state.snapshots_written = *snapshots;
+  state.merge_energy_loss = *merge_loss;
+
+  auto n = length_of(f, "/particles/radius");
+  auto n_bodies = length_of(f, "/bodies/mass");
+  auto n_members = length_of(f, "/bodies/member_particle");
+  auto n_pairs = length_of(f, "/pairs/touching");
+  for (const auto* r : {&n, &n_bodies, &n_members, &n_pairs})
+    if (!r->ok()) return r->error();
+  state.particles.resize(*n);
+  state.bodies.resize(*n_bodies, *n_members);
+  state.pairs.reset(*n_pairs);
+  for (const Status& s : {read_fields(f, "/particles", state.particles),
+                          read_fields(f, "/bodies", state.bodies),
+                          read_fields(f, "/pairs", state.pairs)})
+    if (!s.ok()) return s.error();
+
+  auto offsets = f.read<std::int64_t>("/neighbors/offsets");
+  auto neighbors = f.read<std::int32_t>("/neighbors/neighbors");
+  auto x_build = f.read<Vec3>("/neighbors/positions_at_build");
+  auto wall_shear = f.read<Vec3>("/walls/shear");
+  auto wall_touching = f.read<std::uint8_t>("/walls/touching");
+  for (const Error* e : {offsets.ok() ? nullptr : &offsets.error(),
+                         neighbors.ok() ? nullptr : &neighbors.error(),
+                         x_build.ok() ? nullptr : &x_build.error(),
+                         wall_shear.ok() ? nullptr : &wall_shear.error(),
+                         wall_touching.ok() ? nullptr : &wall_touching.error()})
+    if (e) return *e;
+  state.neighbors.offsets() = std::move(*offsets);
+  state.neighbors.neighbors() = std::move(*neighbors);
+  state.neighbors.positions_at_build() = std::move(*x_build);
+  state.wall_shear = std::move(*wall_shear);
+  state.wall_touching = std::move(*wall_touching);
+  if (state.neighbors.offsets().size() != *n + 1 ||
+      static_cast<std::size_t>(state.neighbors.entries()) != *n_pairs ||
+      state.wall_shear.size() != *n * contact::kWallSlots)
+    return Error{path.string() + ": inconsistent checkpoint (list, history and particles differ)"};
+  if (Status s = state.bodies.check(state.particles); !s.ok()) return s.error();
+  return info;
+}
+
+}  // namespace hotbed::sim

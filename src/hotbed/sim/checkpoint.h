@@ -1,0 +1,34 @@
+#pragma once
+// checkpoint.h5: every evolving quantity of a run (DESIGN.md §3), so that a restart reproduces
+// the uninterrupted run bit for bit for the same thread count. Layout:
+//   /           attrs: hotbed_version, case_json, threads, step, time, frames_written,
+//                      snapshots_written, merge_energy_loss
+//   /particles/ one dataset per ParticleStore field
+//   /bodies/    one dataset per BodyStore field
+//   /neighbors/ offsets, neighbors, positions_at_build (the Verlet list as built)
+//   /pairs/     PairHistory fields, aligned with /neighbors/neighbors
+//   /walls/     shear (n·5 × 3), touching
+// The file is written beside its final name and renamed, so a crash mid-write leaves the
+// previous checkpoint intact.
+
+#include <filesystem>
+#include <string>
+
+#include "hotbed/core/error.h"
+#include "hotbed/sim/simulation_state.h"
+
+namespace hotbed::sim {
+
+/// Metadata stored with the state.
+struct CheckpointInfo {
+  std::string case_json;
+  int threads = 1;
+};
+
+Status write_checkpoint(const std::filesystem::path& path, SimulationState& state,
+                        const CheckpointInfo& info);
+
+/// Loads a checkpoint into `state` (whose neighbour-list box and skin come from the case).
+Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, SimulationState& state);
+
+}  // namespace hotbed::sim

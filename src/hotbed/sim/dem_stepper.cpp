@@ -1,0 +1,199 @@
+#include "hotbed/sim/dem_stepper.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hotbed/bodies/rigid_integration.h"
+#include "hotbed/contact/normal_spring_dashpot.h"
+#include "hotbed/contact/sphere_contact.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace hotbed::sim {
+
+namespace {
+
+int thread_id() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+// First particle of thread t's share when the half list is cut into equal numbers of entries.
+int range_begin(const neighbor::VerletList& list, int t, int threads) {
+  const int n = list.particles();
+  if (t <= 0) return 0;
+  if (t >= threads) return n;
+  const std::int64_t target = list.entries() * t / threads;
+  const auto& offsets = list.offsets();
+  return static_cast<int>(std::lower_bound(offsets.begin(), offsets.begin() + n, target) -
+                          offsets.begin());
+}
+
+}  // namespace
+
+DemStepper::DemStepper(const params::CaseParams& p, int threads)
+    : model_(contact::make_contact_model(p.contact)),
+      walls_(contact::make_walls(p.geometry)),
+      gravity_(p.gravity.enabled ? p.gravity.acceleration : Vec3::Zero()),
+      dt_(p.numerics.dem_time_step),
+      threads_(std::max(1, threads)),
+      force_buffers_(threads_ - 1),
+      torque_buffers_(threads_ - 1) {}
+
+void DemStepper::prepare(SimulationState& s) {
+  if (s.wall_shear.size() != s.particles.size() * contact::kWallSlots) s.reset_wall_history();
+  s.neighbors.build(s.particles.position, s.particles.radius);
+  s.pairs.reset(static_cast<std::size_t>(s.neighbors.entries()));
+  compute_forces(s);
+}
+
+void DemStepper::step(SimulationState& s) {
+  integrate_first_half(s);
+  update_neighbors(s);
+  compute_forces(s);
+  integrate_second_half(s);
+  ++s.step;
+  s.time = static_cast<double>(s.step) * dt_;
+}
+
+void DemStepper::integrate_first_half(SimulationState& s) {
+  auto& p = s.particles;
+  const int n = static_cast<int>(p.size());
+  const double half = 0.5 * dt_;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int i = 0; i < n; ++i) {
+    if (p.body[i] >= 0) continue;  // members move with their body
+    p.velocity[i] += (half / p.mass[i]) * p.force[i];
+    p.position[i] += dt_ * p.velocity[i];
+    p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+  }
+  if (s.bodies.size() > 0) bodies::initial_integrate(s.bodies, p, dt_);
+}
+
+void DemStepper::update_neighbors(SimulationState& s) {
+  if (!s.neighbors.needs_rebuild(s.particles.position)) return;
+  const std::vector<std::int64_t> old_offsets = s.neighbors.offsets();
+  const std::vector<std::int32_t> old_neighbors = s.neighbors.neighbors();
+  s.neighbors.build(s.particles.position, s.particles.radius);
+  s.pairs.remap(old_offsets, old_neighbors, s.neighbors);
+}
+
+void DemStepper::compute_forces(SimulationState& s) {
+  const std::size_t n = s.particles.size();
+  for (auto& b : force_buffers_) b.resize(n);
+  for (auto& b : torque_buffers_) b.resize(n);
+  compute_pair_forces(s);
+  sum_forces_and_walls(s);
+  if (s.bodies.size() > 0) bodies::gather_forces(s.bodies, s.particles);
+}
+
+void DemStepper::compute_pair_forces(SimulationState& s) {
+  auto& p = s.particles;
+  const auto& list = s.neighbors;
+  auto& h = s.pairs;
+  const int n = static_cast<int>(p.size());
+#pragma omp parallel num_threads(threads_)
+  {
+    const int t = thread_id();
+    int threads = 1;
+#ifdef _OPENMP
+    threads = omp_get_num_threads();
+#endif
+    if (t == 0) active_buffers_ = threads - 1;  // read after the region ends
+    Vec3* force = t == 0 ? p.force.data() : force_buffers_[t - 1].data();
+    Vec3* torque = t == 0 ? p.torque.data() : torque_buffers_[t - 1].data();
+    std::fill(force, force + n, Vec3::Zero());
+    std::fill(torque, torque + n, Vec3::Zero());
+    const int begin = range_begin(list, t, threads);
+    const int end = range_begin(list, t + 1, threads);
+    for (int i = begin; i < end; ++i) {
+      const Vec3 xi = p.position[i];
+      const double ri = p.radius[i];
+      const int body_i = p.body[i];
+      const auto neighbors = list.neighbors_of(i);
+      const std::int64_t first = list.offset(i);
+      for (std::size_t m = 0; m < neighbors.size(); ++m) {
+        const int j = neighbors[m];
+        const std::int64_t k = first + static_cast<std::int64_t>(m);
+        const Vec3 d = p.position[j] - xi;
+        const double sum_r = ri + p.radius[j];
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= sum_r * sum_r || (body_i >= 0 && body_i == p.body[j])) {
+          if (h.touching[k]) h.clear(k);
+          continue;
+        }
+        const double inv_dist = 1.0 / std::sqrt(dist2);
+        const double dist = dist2 * inv_dist;
+        const Vec3 normal = d * inv_dist;
+        const double m_eff = contact::reduced_mass(p.mass[i], p.mass[j]);
+        const contact::ContactForce c = contact::sphere_contact(
+            model_, model_.friction, normal, sum_r - dist, ri, p.radius[j], p.velocity[i],
+            p.velocity[j], p.angular_velocity[i], p.angular_velocity[j], m_eff, dt_, h.shear[k]);
+        h.touching[k] = 1;
+        h.contact_time[k] += dt_;
+        force[i] += c.force_on_i;
+        force[j] -= c.force_on_i;
+        torque[i] += c.torque_on_i;
+        torque[j] += c.torque_on_j;
+      }
+    }
+  }
+}
+
+void DemStepper::sum_forces_and_walls(SimulationState& s) {
+  auto& p = s.particles;
+  const int n = static_cast<int>(p.size());
+  const int extra = active_buffers_;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int i = 0; i < n; ++i) {
+    Vec3 f = p.force[i];
+    Vec3 tq = p.torque[i];
+    for (int b = 0; b < extra; ++b) {
+      f += force_buffers_[b][i];
+      tq += torque_buffers_[b][i];
+    }
+    const double r = p.radius[i];
+    for (int w = 0; w < walls_.count; ++w) {
+      const contact::Wall& wall = walls_.walls[w];
+      const std::size_t slot = static_cast<std::size_t>(i) * contact::kWallSlots + walls_.slot[w];
+      const double overlap = contact::wall_overlap(wall, p.position[i][wall.axis], r);
+      if (overlap <= 0.0) {
+        if (s.wall_touching[slot]) {
+          s.wall_shear[slot] = Vec3::Zero();
+          s.wall_touching[slot] = 0;
+        }
+        continue;
+      }
+      Vec3 normal = Vec3::Zero();
+      normal[wall.axis] = wall.outward;
+      const contact::ContactForce c = contact::sphere_contact(
+          model_, model_.wall_friction, normal, overlap, r, 0.0, p.velocity[i], Vec3::Zero(),
+          p.angular_velocity[i], Vec3::Zero(), p.mass[i], dt_, s.wall_shear[slot]);
+      s.wall_touching[slot] = 1;
+      f += c.force_on_i;
+      tq += c.torque_on_i;
+    }
+    p.force[i] = f + p.mass[i] * gravity_;
+    p.torque[i] = tq;
+  }
+}
+
+void DemStepper::integrate_second_half(SimulationState& s) {
+  auto& p = s.particles;
+  const int n = static_cast<int>(p.size());
+  const double half = 0.5 * dt_;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int i = 0; i < n; ++i) {
+    if (p.body[i] >= 0) continue;
+    p.velocity[i] += (half / p.mass[i]) * p.force[i];
+    p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+  }
+  if (s.bodies.size() > 0) bodies::final_integrate(s.bodies, p, dt_);
+}
+
+}  // namespace hotbed::sim

@@ -1,0 +1,54 @@
+#pragma once
+// One DEM time step: velocity Verlet for free spheres and rigid agglomerates with
+// contact forces from the Verlet list, wall contacts and gravity (DESIGN.md §2 step 3).
+//
+//   v(t+½Δt) = v(t) + ½Δt F(t)/m;  x(t+Δt) = x(t) + Δt v(t+½Δt);  ω likewise with T/I
+//   F(t+Δt) from the new positions and the half-step velocities
+//   v(t+Δt) = v(t+½Δt) + ½Δt F(t+Δt)/m
+//
+// Forces are accumulated per thread into private buffers over balanced ranges of the half
+// list and summed in thread order, so results depend on the thread count but never on the
+// scheduling.
+
+#include <vector>
+
+#include "hotbed/contact/contact_model.h"
+#include "hotbed/contact/walls.h"
+#include "hotbed/core/vec3.h"
+#include "hotbed/params/case_params.h"
+#include "hotbed/sim/simulation_state.h"
+
+namespace hotbed::sim {
+
+class DemStepper {
+ public:
+  DemStepper(const params::CaseParams& p, int threads);
+
+  /// Builds the neighbour list and the forces of the current positions (before the first step).
+  void prepare(SimulationState& s);
+  /// Advances one DEM step.
+  void step(SimulationState& s);
+
+  double time_step() const { return dt_; }
+  int threads() const { return threads_; }
+
+ private:
+  void integrate_first_half(SimulationState& s);
+  void update_neighbors(SimulationState& s);
+  void compute_forces(SimulationState& s);
+  void compute_pair_forces(SimulationState& s);
+  void sum_forces_and_walls(SimulationState& s);
+  void integrate_second_half(SimulationState& s);
+
+  contact::ContactModel model_;
+  contact::WallSet walls_;
+  Vec3 gravity_;
+  double dt_;
+  int threads_;
+  // Force and torque buffers of threads 1..T−1; thread 0 writes into the particle store.
+  std::vector<std::vector<Vec3>> force_buffers_;
+  std::vector<std::vector<Vec3>> torque_buffers_;
+  int active_buffers_ = 0;  ///< buffers written by the last pair-force pass
+};
+
+}  // namespace hotbed::sim

@@ -1,0 +1,242 @@
+#include "hotbed/sim/run.h"
+
+#include <cmath>
+#include <optional>
+
+#include "hotbed/bodies/multisphere_merge.h"
+#include "hotbed/core/timer.h"
+#include "hotbed/io/results_writer.h"
+#include "hotbed/params/validate.h"
+#include "hotbed/particles/insertion.h"
+#include "hotbed/sim/checkpoint.h"
+#include "hotbed/sim/dem_stepper.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace hotbed::sim {
+
+namespace {
+
+constexpr const char* kCheckpointName = "checkpoint.h5";
+
+// Steps between two events of period `interval` [s]; 0 when the event is off.
+std::int64_t steps_per(double interval, double dt) {
+  if (interval <= 0.0) return 0;
+  return std::max<std::int64_t>(1, std::llround(interval / dt));
+}
+
+// The schedule of one run in whole DEM steps.
+struct Schedule {
+  std::int64_t settle_steps = 0;
+  std::int64_t total_steps = 0;
+  std::int64_t stats_every = 0;
+  std::int64_t snapshot_every = 0;
+  std::int64_t checkpoint_every = 0;
+
+  static Schedule of(const params::CaseParams& p) {
+    const double dt = p.numerics.dem_time_step;
+    Schedule s;
+    s.settle_steps = p.settling.enabled ? std::llround(p.settling.duration / dt) : 0;
+    s.total_steps = s.settle_steps + std::llround(p.numerics.duration / dt);
+    s.stats_every = steps_per(p.output.stats_interval, dt);
+    s.snapshot_every = steps_per(p.output.snapshot_interval, dt);
+    s.checkpoint_every = steps_per(p.output.checkpoint_interval, dt);
+    return s;
+  }
+  static bool due(std::int64_t step, std::int64_t every) { return every > 0 && step % every == 0; }
+};
+
+io::TimeseriesRow timeseries_row(const stats::FrameStats& f, double merge_energy_loss) {
+  io::TimeseriesRow row;
+  row.add("time", f.time)
+      .add("step", f.step)
+      .add("phase", f.phase)
+      .add("contacts", f.contacts)
+      .add("wall_contacts", f.wall_contacts)
+      .add("kinetic_energy", f.kinetic_energy)
+      .add("agglomerate_count", f.agglomerate_count)
+      .add("particles_in_agglomerates", f.particles_in_agglomerates)
+      .add("largest_agglomerate", f.largest_agglomerate)
+      .add("mean_particle_temperature", f.mean_particle_temperature)
+      .add("max_particle_temperature", f.max_particle_temperature)
+      .add("merge_energy_loss", merge_energy_loss);
+  return row;
+}
+
+// Everything one call of run() holds.
+class Runner {
+ public:
+  Runner(const params::CaseParams& p, const RunOptions& o, Observer& observer, int threads)
+      : p_(p),
+        options_(o),
+        observer_(observer),
+        threads_(threads),
+        schedule_(Schedule::of(p)),
+        state_(Vec3::Zero(), Vec3(p.geometry.width, p.geometry.thickness, p.geometry.height),
+               p.numerics.neighbor_skin),
+        stepper_(p, threads) {}
+
+  Result<RunSummary> execute(std::stop_token stop);
+
+ private:
+  Status start_fresh();
+  Status start_from_checkpoint();
+  Status emit_frame();
+  Status write_snapshot();
+  Status checkpoint();
+  Status finish(RunStatus status);
+  int phase() const { return state_.step <= schedule_.settle_steps && schedule_.settle_steps ? 0 : 1; }
+
+  const params::CaseParams& p_;
+  const RunOptions& options_;
+  Observer& observer_;
+  int threads_;
+  Schedule schedule_;
+  SimulationState state_;
+  DemStepper stepper_;
+  std::optional<io::ResultsWriter> results_;
+  WallTimer timer_;
+  std::int64_t start_step_ = 0;
+  std::int64_t last_frame_step_ = -1;
+};
+
+Status Runner::start_fresh() {
+  if (Status s = particles::insert_particles(p_, state_.particles); !s.ok()) return s;
+  for (std::size_t g = 0; g < p_.agglomerates.glue_groups.size(); ++g) {
+    auto merged = bodies::glue(state_.bodies, state_.particles, p_.agglomerates.glue_groups[g]);
+    if (!merged.ok())
+      return Error{"agglomerates.glue[" + std::to_string(g) + "]: " + merged.error().message};
+    state_.merge_energy_loss += merged->energy_lost;
+  }
+  stepper_.prepare(state_);
+  auto writer = io::ResultsWriter::create(
+      options_.output_dir, io::RunInfo{HOTBED_VERSION, options_.case_json, p_.seed, threads_});
+  if (!writer.ok()) return writer.error();
+  results_.emplace(std::move(*writer));
+  if (Status s = emit_frame(); !s.ok()) return s;
+  if (schedule_.snapshot_every > 0) return write_snapshot();
+  return {};
+}
+
+Status Runner::start_from_checkpoint() {
+  auto info = read_checkpoint(options_.restart_from, state_);
+  if (!info.ok()) return info.error();
+  if (info->threads != threads_)
+    observer_.on_log("checkpoint written with " + std::to_string(info->threads) +
+                     " threads, continuing with " + std::to_string(threads_) +
+                     ": results will differ in round-off from an uninterrupted run");
+  auto writer = io::ResultsWriter::resume(options_.output_dir, state_.frames_written,
+                                          state_.snapshots_written);
+  if (!writer.ok()) return writer.error();
+  results_.emplace(std::move(*writer));
+  last_frame_step_ = state_.step;
+  return {};
+}
+
+Status Runner::emit_frame() {
+  stats::FrameStats f = stats::compute_frame_stats(state_.particles, state_.pairs,
+                                                   state_.wall_touching,
+                                                   p_.output.agglomerate_size_bins);
+  f.time = state_.time;
+  f.step = state_.step;
+  f.phase = phase();
+  if (Status s = results_->append_timeseries(timeseries_row(f, state_.merge_energy_loss));
+      !s.ok())
+    return s;
+  const auto edges = stats::agglomerate_size_edges(p_.output.agglomerate_size_bins);
+  if (Status s = results_->append_distribution("agglomerate_size", edges,
+                                               f.agglomerate_size_counts);
+      !s.ok())
+    return s;
+  ++state_.frames_written;
+  last_frame_step_ = state_.step;
+
+  Progress progress;
+  progress.step = state_.step;
+  progress.total_steps = schedule_.total_steps;
+  progress.time = state_.time;
+  progress.end_time = static_cast<double>(schedule_.total_steps) * stepper_.time_step();
+  progress.wall_seconds = timer_.seconds();
+  if (progress.wall_seconds > 0.0)
+    progress.particle_steps_per_second = static_cast<double>(state_.step - start_step_) *
+                                         static_cast<double>(state_.particles.size()) /
+                                         progress.wall_seconds;
+  observer_.on_frame(f, progress);
+  return {};
+}
+
+Status Runner::write_snapshot() {
+  if (Status s = results_->write_snapshot(static_cast<int>(state_.snapshots_written), state_.time,
+                                          state_.particles);
+      !s.ok())
+    return s;
+  ++state_.snapshots_written;
+  return {};
+}
+
+Status Runner::checkpoint() {
+  return write_checkpoint(options_.output_dir / kCheckpointName, state_,
+                          CheckpointInfo{options_.case_json, threads_});
+}
+
+Status Runner::finish(RunStatus status) {
+  if (last_frame_step_ != state_.step)
+    if (Status s = emit_frame(); !s.ok()) return s;
+  if (Status s = checkpoint(); !s.ok()) return s;
+  io::RunSummary summary;
+  summary.wall_seconds = timer_.seconds();
+  summary.particle_steps =
+      (state_.step - start_step_) * static_cast<std::int64_t>(state_.particles.size());
+  summary.status = status == RunStatus::kCompleted ? "SUCCEEDED" : "STOPPED";
+  return results_->finish(summary);
+}
+
+Result<RunSummary> Runner::execute(std::stop_token stop) {
+  if (Status s = options_.restart_from.empty() ? start_fresh() : start_from_checkpoint(); !s.ok())
+    return s.error();
+  start_step_ = state_.step;
+  timer_.reset();
+  RunStatus status = RunStatus::kCompleted;
+  while (state_.step < schedule_.total_steps) {
+    if (stop.stop_requested()) {
+      status = RunStatus::kStopped;
+      break;
+    }
+    stepper_.step(state_);
+    const std::int64_t step = state_.step;
+    if (Schedule::due(step, schedule_.stats_every))
+      if (Status s = emit_frame(); !s.ok()) return s.error();
+    if (Schedule::due(step, schedule_.snapshot_every))
+      if (Status s = write_snapshot(); !s.ok()) return s.error();
+    if (Schedule::due(step, schedule_.checkpoint_every) && step < schedule_.total_steps)
+      if (Status s = checkpoint(); !s.ok()) return s.error();
+  }
+  if (Status s = finish(status); !s.ok()) return s.error();
+  RunSummary summary;
+  summary.status = status;
+  summary.steps = state_.step;
+  summary.time = state_.time;
+  summary.wall_seconds = timer_.seconds();
+  summary.particle_steps =
+      (state_.step - start_step_) * static_cast<std::int64_t>(state_.particles.size());
+  return summary;
+}
+
+}  // namespace
+
+Result<RunSummary> run(const params::CaseParams& p, const RunOptions& options, Observer& observer,
+                       std::stop_token stop) {
+  const params::ValidationReport report = params::validate(p);
+  if (!report.errors.empty()) return Error{"the case is not valid", report.errors};
+  for (const FieldError& w : report.warnings) observer.on_log("warning: " + w.field + ": " + w.message);
+  const int threads = resolve_threads(options.threads);
+#ifdef _OPENMP
+  omp_set_num_threads(threads);
+#endif
+  Runner runner(p, options, observer, threads);
+  return runner.execute(stop);
+}
+
+}  // namespace hotbed::sim

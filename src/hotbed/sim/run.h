@@ -1,0 +1,61 @@
+#pragma once
+// sim::run(): the whole time loop of one case (DESIGN.md §2). It never prints, never exits the
+// process and reports failures as values; the CLI's `hotbed run` and the server's workers
+// call it alike. Progress and statistics reach the caller through an Observer.
+
+#include <cstdint>
+#include <filesystem>
+#include <stop_token>
+#include <string>
+
+#include "hotbed/core/error.h"
+#include "hotbed/params/case_params.h"
+#include "hotbed/stats/frame_stats.h"
+
+namespace hotbed::sim {
+
+struct RunOptions {
+  std::filesystem::path output_dir;        ///< results.h5, results.xmf, checkpoint.h5 go here
+  int threads = 0;                         ///< 0: every core
+  std::filesystem::path restart_from;      ///< a checkpoint.h5 to continue from; empty: fresh
+  std::string case_json;                   ///< the case as given, stored in the results
+};
+
+/// Where a run stands, reported after every stats frame.
+struct Progress {
+  std::int64_t step = 0;
+  std::int64_t total_steps = 0;
+  double time = 0.0;                       ///< [s]
+  double end_time = 0.0;                   ///< [s]
+  double wall_seconds = 0.0;               ///< since this run (or restart) began
+  double particle_steps_per_second = 0.0;  ///< measured throughput of this run
+};
+
+/// Receives what a run reports. Called on the thread that runs the case; keep it quick.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_frame(const stats::FrameStats& /*frame*/, const Progress& /*progress*/) {}
+  virtual void on_log(const std::string& /*line*/) {}
+};
+
+enum class RunStatus { kCompleted, kStopped };
+
+struct RunSummary {
+  RunStatus status = RunStatus::kCompleted;
+  std::int64_t steps = 0;                  ///< DEM steps at the end
+  double time = 0.0;                       ///< simulated time at the end [s]
+  double wall_seconds = 0.0;
+  std::int64_t particle_steps = 0;         ///< particles × steps done by this call
+};
+
+/// Runs a validated case to its end, or until `stop` is requested (then it checkpoints and
+/// returns kStopped). With options.restart_from it continues a checkpointed run, and the
+/// results equal those of the uninterrupted run bit for bit for the same thread count.
+Result<RunSummary> run(const params::CaseParams& params, const RunOptions& options,
+                       Observer& observer, std::stop_token stop = {});
+
+/// Threads a run will use for options.threads (0 → every core).
+int resolve_threads(int requested);
+
+}  // namespace hotbed::sim

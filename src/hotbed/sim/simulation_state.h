@@ -1,0 +1,39 @@
+#pragma once
+// Everything that evolves during a run (DESIGN.md §3). A checkpoint holds exactly this, so a
+// restart reproduces the uninterrupted run bit for bit for the same thread count.
+
+#include <cstdint>
+#include <vector>
+
+#include "hotbed/bodies/body_store.h"
+#include "hotbed/contact/pair_history.h"
+#include "hotbed/contact/walls.h"
+#include "hotbed/core/vec3.h"
+#include "hotbed/neighbor/verlet_list.h"
+#include "hotbed/particles/particle_store.h"
+
+namespace hotbed::sim {
+
+struct SimulationState {
+  particles::ParticleStore particles;
+  bodies::BodyStore bodies;
+  neighbor::VerletList neighbors;
+  contact::PairHistory pairs;                ///< aligned with neighbors' entries
+  std::vector<Vec3> wall_shear;              ///< δt per sphere and wall slot [m], 5 per sphere
+  std::vector<std::uint8_t> wall_touching;   ///< 1 while the sphere touches that wall
+  std::int64_t step = 0;                     ///< DEM steps done
+  double time = 0.0;                         ///< simulated time [s] = step · Δt
+  std::int64_t frames_written = 0;           ///< stats frames in results.h5
+  std::int64_t snapshots_written = 0;        ///< snapshots in results.h5
+  double merge_energy_loss = 0.0;            ///< kinetic energy lost in merges so far [J]
+
+  explicit SimulationState(const Vec3& lo, const Vec3& hi, double skin) : neighbors(lo, hi, skin) {}
+
+  /// Sizes the per-sphere wall history for the current particle count.
+  void reset_wall_history() {
+    wall_shear.assign(particles.size() * contact::kWallSlots, Vec3::Zero());
+    wall_touching.assign(particles.size() * contact::kWallSlots, 0);
+  }
+};
+
+}  // namespace hotbed::sim

@@ -1,0 +1,41 @@
+#pragma once
+// The statistics of one stats frame (DESIGN.md §4 /timeseries): what the engine knows so far.
+//
+//   kinetic_energy = Σ_i ½ m_i |v_i|² + ½ I_i |ω_i|²   [J]  (members of a rigid body carry the
+//   body's rigid motion, so the sum equals ½ M V² + ½ ω·L per body)
+//   contacts       sphere–sphere pairs that overlap (members of one body excluded)
+//   wall_contacts  sphere–wall contacts
+//   agglomerates   bodies of two or more spheres: count, spheres in them, the largest
+
+#include <cstdint>
+#include <vector>
+
+#include "hotbed/contact/pair_history.h"
+#include "hotbed/particles/particle_store.h"
+
+namespace hotbed::stats {
+
+struct FrameStats {
+  double time = 0.0;                         ///< [s]
+  std::int64_t step = 0;
+  int phase = 0;                             ///< 0 settling, 1 main run
+  std::int64_t contacts = 0;
+  std::int64_t wall_contacts = 0;
+  double kinetic_energy = 0.0;               ///< [J]
+  std::int64_t agglomerate_count = 0;
+  std::int64_t particles_in_agglomerates = 0;
+  std::int64_t largest_agglomerate = 0;      ///< spheres in the largest body (1 if none)
+  double mean_particle_temperature = 0.0;    ///< [K]
+  double max_particle_temperature = 0.0;     ///< [K]
+  std::vector<std::int64_t> agglomerate_size_counts;  ///< bins 1, 2, …, N−1, ≥ N spheres
+};
+
+/// Bin edges [spheres] of the agglomerate-size histogram with `bins` bins: 1, 2, …, bins, ∞.
+std::vector<double> agglomerate_size_edges(int bins);
+
+/// Computes a frame from the current state.
+FrameStats compute_frame_stats(const particles::ParticleStore& p,
+                               const contact::PairHistory& pairs,
+                               const std::vector<std::uint8_t>& wall_touching, int size_bins);
+
+}  // namespace hotbed::stats
