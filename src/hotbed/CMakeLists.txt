@@ -33,7 +33,7 @@ if(TARGET hotbed_proto)
   hotbed_module(case DEPS hotbed_params hotbed_proto)
 endif()
 hotbed_module(stats DEPS hotbed_particles hotbed_contact hotbed_bodies)
-hotbed_module(sim DEPS hotbed_stats hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
+hotbed_module(sim DEPS hotbed_io hotbed_stats hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
                        hotbed_bodies hotbed_io spdlog::spdlog)
 
 add_library(hotbed_engine INTERFACE)

@@ -33,10 +33,12 @@ Impact collide(double r1, double r2, double speed) {
   int in_contact = 0;
   for (int step = 0; step < 4000; ++step) {
     stepper.step(s);
-    const double d = (s.particles.position[1] - s.particles.position[0]).norm();
+    const auto at = s.particles.index_by_id();  // the engine may reorder spheres in memory
+    const double d = (s.particles.position[at[1]] - s.particles.position[at[0]]).norm();
     if (d < r1 + r2) ++in_contact;
   }
-  const double v_after = (s.particles.velocity[1] - s.particles.velocity[0]).x();
+  const auto at = s.particles.index_by_id();
+  const double v_after = (s.particles.velocity[at[1]] - s.particles.velocity[at[0]]).x();
   return {v_after / v_before, in_contact * stepper.time_step()};
 }
 

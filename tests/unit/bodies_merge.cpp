@@ -66,10 +66,14 @@ MergeResult merge_and_check(BodyStore& b, ParticleStore& p, int i, int j) {
             kRoundOff * before.angular_scale);
   EXPECT_GE(merged->energy_lost, 0.0);
   EXPECT_NEAR(before.energy - after.energy, merged->energy_lost, kRoundOff * before.energy);
-  std::printf("merge %d+%d: |dP| %.1e, |dL_O| %.1e, |dE - loss| %.1e (relative)\n", i, j,
-              (after.momentum - before.momentum).norm() / before.momentum_scale,
-              (after.angular_momentum - before.angular_momentum).norm() / before.angular_scale,
-              std::abs(before.energy - after.energy - merged->energy_lost) / before.energy);
+  const auto relative = [](double error, double scale) {
+    return scale > 0 ? error / scale : error;
+  };
+  std::printf(
+      "merge %d+%d: |dP| %.1e, |dL_O| %.1e, |dE - loss| %.1e (relative)\n", i, j,
+      relative((after.momentum - before.momentum).norm(), before.momentum_scale),
+      relative((after.angular_momentum - before.angular_momentum).norm(), before.angular_scale),
+      relative(std::abs(before.energy - after.energy - merged->energy_lost), before.energy));
   return *merged;
 }
 

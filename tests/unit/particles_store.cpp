@@ -29,5 +29,18 @@ TEST(ParticleStore, ListsEveryFieldOnce) {
     names.emplace_back(name);
     EXPECT_EQ(span.size(), 3u) << name;
   });
-  EXPECT_EQ(names.size(), 11u);
+  EXPECT_EQ(names.size(), 12u);
+}
+
+TEST(ParticleStore, PermuteMovesEveryFieldAndKeepsIds) {
+  ParticleStore p;
+  for (int i = 0; i < 3; ++i)
+    p.add(Vec3(i, 0, 0), Vec3::Zero(), Vec3::Zero(), 1e-3 * (i + 1), 920.0, 300.0 + i, 0);
+  const std::vector<std::int32_t> old_of_new{2, 0, 1};
+  p.permute(old_of_new);
+  EXPECT_EQ(p.id, (std::vector<std::int32_t>{2, 0, 1}));
+  EXPECT_DOUBLE_EQ(p.position[0].x(), 2.0);
+  EXPECT_DOUBLE_EQ(p.radius[1], 1e-3);
+  EXPECT_DOUBLE_EQ(p.temperature[2], 301.0);
+  EXPECT_EQ(p.index_by_id(), (std::vector<std::int32_t>{1, 2, 0}));
 }

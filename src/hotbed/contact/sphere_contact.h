@@ -23,7 +23,8 @@ struct ContactForce {
   Vec3 torque_on_j;  ///< [N m] about the centre of j
 };
 
-inline ContactForce sphere_contact(const ContactModel& m, double friction, const Vec3& n,
+// Always inlined: the pair and wall loops then specialise it (a wall has v_j = ω_j = 0).
+[[gnu::always_inline]] inline ContactForce sphere_contact(const ContactModel& m, double friction, const Vec3& n,
                                    double overlap, double r_i, double r_j, const Vec3& v_i,
                                    const Vec3& v_j, const Vec3& w_i, const Vec3& w_j,
                                    double m_eff, double dt, Vec3& shear) {

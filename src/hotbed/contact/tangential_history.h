@@ -25,12 +25,20 @@ struct TangentialCoefficients {
 /// Updates the stored displacement `shear` in place and returns the tangential force on i [N].
 inline Vec3 tangential_force(const TangentialCoefficients& c, const Vec3& n, const Vec3& v_t,
                              double f_n_spring, double dt, Vec3& shear) {
-  // 1. Project onto the tangent plane and restore the length lost by the projection.
+  // 1. Project onto the tangent plane and restore the length lost by the projection:
+  //    factor √(l²/p²) = (1 − x)^(−½), x = (δt·n)²/l². The normal turns little in one step, so
+  //    x is tiny and the series 1 + x/2 + 3x²/8 is exact to round-off below x = 1e-5.
   const double length2 = shear.squaredNorm();
   if (length2 > 0.0) {
-    shear -= shear.dot(n) * n;
-    const double projected2 = shear.squaredNorm();
-    if (projected2 > 0.0) shear *= std::sqrt(length2 / projected2);
+    const double along_n = shear.dot(n);
+    shear -= along_n * n;
+    const double x = along_n * along_n / length2;
+    if (x < 1e-5) {
+      shear *= 1.0 + x * (0.5 + 0.375 * x);
+    } else {
+      const double projected2 = shear.squaredNorm();
+      if (projected2 > 0.0) shear *= std::sqrt(length2 / projected2);
+    }
   }
   // 2. Accumulate the tangential displacement of the contact point.
   shear += v_t * dt;

@@ -1,5 +1,7 @@
 #include "hotbed/particles/particle_store.h"
 
+#include <algorithm>
+
 #include "hotbed/core/constants.h"
 
 namespace hotbed::particles {
@@ -18,6 +20,7 @@ std::size_t ParticleStore::add(const Vec3& x, const Vec3& v, const Vec3& w, doub
   temperature.push_back(temperature_k);
   material.push_back(material_index);
   body.push_back(-1);
+  id.push_back(static_cast<std::int32_t>(id.size()));
   return radius.size() - 1;
 }
 
@@ -33,6 +36,24 @@ void ParticleStore::resize(std::size_t n) {
   temperature.resize(n, 0.0);
   material.resize(n, 0);
   body.resize(n, -1);
+  const std::size_t old = id.size();
+  id.resize(n);
+  for (std::size_t i = old; i < n; ++i) id[i] = static_cast<std::int32_t>(i);
+}
+
+void ParticleStore::permute(std::span<const std::int32_t> old_of_new) {
+  for_each_field([&](const char*, auto field) {
+    using T = typename decltype(field)::element_type;
+    std::vector<T> reordered(field.size());
+    for (std::size_t k = 0; k < field.size(); ++k) reordered[k] = field[old_of_new[k]];
+    std::copy(reordered.begin(), reordered.end(), field.begin());
+  });
+}
+
+std::vector<std::int32_t> ParticleStore::index_by_id() const {
+  std::vector<std::int32_t> index(id.size());
+  for (std::size_t i = 0; i < id.size(); ++i) index[id[i]] = static_cast<std::int32_t>(i);
+  return index;
 }
 
 }  // namespace hotbed::particles

@@ -1,8 +1,10 @@
 #pragma once
-// Structure-of-arrays store of the spheres. Index i is the particle's identity for the whole
-// run (it is never reordered), so contact keys, outputs and checkpoints use it directly.
+// Structure-of-arrays store of the spheres. The engine reorders the spheres in memory now and
+// then (spatial sorting, so that neighbours share cache lines and threads own compact slabs);
+// `id` is the identity that never changes: the sphere's index in the order the case created
+// it. Outputs are written in id order.
 //
-// Fields (SI): position x [m], velocity v [m/s], angular velocity ω [rad/s], force [N],
+// Fields (SI): id, position x [m], velocity v [m/s], angular velocity ω [rad/s], force [N],
 // torque [N m] about the sphere centre, radius [m], mass [kg], moment of inertia
 // I = (2/5) m r² [kg m²], temperature [K], material index, body (−1: free sphere, else the
 // index of its rigid agglomerate in BodyStore).
@@ -29,6 +31,7 @@ class ParticleStore {
   std::vector<double> temperature;
   std::vector<std::int32_t> material;
   std::vector<std::int32_t> body;
+  std::vector<std::int32_t> id;
 
   std::size_t size() const { return radius.size(); }
 
@@ -51,9 +54,16 @@ class ParticleStore {
     visit("temperature", std::span<double>(temperature));
     visit("material", std::span<std::int32_t>(material));
     visit("body", std::span<std::int32_t>(body));
+    visit("id", std::span<std::int32_t>(id));
   }
 
-  /// Resizes every field to n (new entries zero; body −1).
+  /// Reorders the spheres: new position k holds the sphere that was at old_of_new[k].
+  void permute(std::span<const std::int32_t> old_of_new);
+
+  /// Indices of the spheres in id order: result[id] = current index.
+  std::vector<std::int32_t> index_by_id() const;
+
+  /// Resizes every field to n (new entries zero; body −1; id = index).
   void resize(std::size_t n);
 };
 

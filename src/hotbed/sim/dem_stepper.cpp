@@ -6,6 +6,7 @@
 #include "hotbed/bodies/rigid_integration.h"
 #include "hotbed/contact/normal_spring_dashpot.h"
 #include "hotbed/contact/sphere_contact.h"
+#include "hotbed/neighbor/spatial_order.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -41,55 +42,87 @@ DemStepper::DemStepper(const params::CaseParams& p, int threads)
       walls_(contact::make_walls(p.geometry)),
       gravity_(p.gravity.enabled ? p.gravity.acceleration : Vec3::Zero()),
       dt_(p.numerics.dem_time_step),
+      box_lo_(Vec3::Zero()),
+      box_hi_(p.geometry.width, p.geometry.thickness, p.geometry.height),
       threads_(std::max(1, threads)),
       force_buffers_(threads_ - 1),
       torque_buffers_(threads_ - 1) {}
 
 void DemStepper::prepare(SimulationState& s) {
   if (s.wall_shear.size() != s.particles.size() * contact::kWallSlots) s.reset_wall_history();
+  sort_spatially(s);
   s.neighbors.build(s.particles.position, s.particles.radius);
   s.pairs.reset(static_cast<std::size_t>(s.neighbors.entries()));
   compute_forces(s);
 }
 
 void DemStepper::step(SimulationState& s) {
-  integrate_first_half(s);
-  update_neighbors(s);
-  compute_forces(s);
-  integrate_second_half(s);
+  const bool moved_far = integrate_first_half(s);
+  if (moved_far) rebuild_neighbors(s);
+  compute_pair_forces(s);
+  finish_forces_and_integrate(s, true);
   ++s.step;
   s.time = static_cast<double>(s.step) * dt_;
 }
 
-void DemStepper::integrate_first_half(SimulationState& s) {
+bool DemStepper::integrate_first_half(SimulationState& s) {
   auto& p = s.particles;
   const int n = static_cast<int>(p.size());
   const double half = 0.5 * dt_;
-#pragma omp parallel for schedule(static) num_threads(threads_)
+  const auto& x_build = s.neighbors.positions_at_build();
+  const double limit2 = 0.25 * s.neighbors.skin() * s.neighbors.skin();
+  bool moved_far = x_build.size() != p.size();
+  // The displacement check of the Verlet list rides along with the drift.
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(|| : moved_far)
   for (int i = 0; i < n; ++i) {
-    if (p.body[i] >= 0) continue;  // members move with their body
-    p.velocity[i] += (half / p.mass[i]) * p.force[i];
-    p.position[i] += dt_ * p.velocity[i];
-    p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+    if (p.body[i] < 0) {  // members move with their body below
+      p.velocity[i] += (half / p.mass[i]) * p.force[i];
+      p.position[i] += dt_ * p.velocity[i];
+      p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+    }
+    moved_far = moved_far || (p.position[i] - x_build[i]).squaredNorm() > limit2;
   }
-  if (s.bodies.size() > 0) bodies::initial_integrate(s.bodies, p, dt_);
+  if (s.bodies.size() > 0) {
+    bodies::initial_integrate(s.bodies, p, dt_);
+    moved_far = moved_far || s.neighbors.needs_rebuild(p.position);
+  }
+  return moved_far;
 }
 
-void DemStepper::update_neighbors(SimulationState& s) {
-  if (!s.neighbors.needs_rebuild(s.particles.position)) return;
+void DemStepper::rebuild_neighbors(SimulationState& s) {
   const std::vector<std::int64_t> old_offsets = s.neighbors.offsets();
   const std::vector<std::int32_t> old_neighbors = s.neighbors.neighbors();
+  const std::vector<std::int32_t> new_of_old = sort_spatially(s);
   s.neighbors.build(s.particles.position, s.particles.radius);
-  s.pairs.remap(old_offsets, old_neighbors, s.neighbors);
+  s.pairs.remap(old_offsets, old_neighbors, new_of_old, s.neighbors);
+}
+
+std::vector<std::int32_t> DemStepper::sort_spatially(SimulationState& s) const {
+  auto& p = s.particles;
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  const std::vector<std::int32_t> old_of_new =
+      neighbor::spatial_order(p.position, box_lo_, box_hi_, 2.0 * r_max + s.neighbors.skin());
+  const std::vector<std::int32_t> new_of_old = neighbor::invert_permutation(old_of_new);
+  p.permute(old_of_new);
+  // Per-sphere wall history moves with its sphere.
+  std::vector<Vec3> wall_shear(s.wall_shear.size());
+  std::vector<std::uint8_t> wall_touching(s.wall_touching.size());
+  for (std::size_t k = 0; k < old_of_new.size(); ++k)
+    for (int w = 0; w < contact::kWallSlots; ++w) {
+      const std::size_t from = static_cast<std::size_t>(old_of_new[k]) * contact::kWallSlots + w;
+      wall_shear[k * contact::kWallSlots + w] = s.wall_shear[from];
+      wall_touching[k * contact::kWallSlots + w] = s.wall_touching[from];
+    }
+  s.wall_shear = std::move(wall_shear);
+  s.wall_touching = std::move(wall_touching);
+  for (auto& member : s.bodies.member_particle) member = new_of_old[member];
+  return new_of_old;
 }
 
 void DemStepper::compute_forces(SimulationState& s) {
-  const std::size_t n = s.particles.size();
-  for (auto& b : force_buffers_) b.resize(n);
-  for (auto& b : torque_buffers_) b.resize(n);
   compute_pair_forces(s);
-  sum_forces_and_walls(s);
-  if (s.bodies.size() > 0) bodies::gather_forces(s.bodies, s.particles);
+  finish_forces_and_integrate(s, false);
 }
 
 void DemStepper::compute_pair_forces(SimulationState& s) {
@@ -97,6 +130,8 @@ void DemStepper::compute_pair_forces(SimulationState& s) {
   const auto& list = s.neighbors;
   auto& h = s.pairs;
   const int n = static_cast<int>(p.size());
+  for (auto& b : force_buffers_) b.resize(p.size());
+  for (auto& b : torque_buffers_) b.resize(p.size());
 #pragma omp parallel num_threads(threads_)
   {
     const int t = thread_id();
@@ -145,10 +180,11 @@ void DemStepper::compute_pair_forces(SimulationState& s) {
   }
 }
 
-void DemStepper::sum_forces_and_walls(SimulationState& s) {
+void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick) {
   auto& p = s.particles;
   const int n = static_cast<int>(p.size());
   const int extra = active_buffers_;
+  const double half = 0.5 * dt_;
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (int i = 0; i < n; ++i) {
     Vec3 f = p.force[i];
@@ -157,43 +193,45 @@ void DemStepper::sum_forces_and_walls(SimulationState& s) {
       f += force_buffers_[b][i];
       tq += torque_buffers_[b][i];
     }
-    const double r = p.radius[i];
-    for (int w = 0; w < walls_.count; ++w) {
-      const contact::Wall& wall = walls_.walls[w];
-      const std::size_t slot = static_cast<std::size_t>(i) * contact::kWallSlots + walls_.slot[w];
-      const double overlap = contact::wall_overlap(wall, p.position[i][wall.axis], r);
-      if (overlap <= 0.0) {
-        if (s.wall_touching[slot]) {
-          s.wall_shear[slot] = Vec3::Zero();
-          s.wall_touching[slot] = 0;
-        }
-        continue;
-      }
-      Vec3 normal = Vec3::Zero();
-      normal[wall.axis] = wall.outward;
-      const contact::ContactForce c = contact::sphere_contact(
-          model_, model_.wall_friction, normal, overlap, r, 0.0, p.velocity[i], Vec3::Zero(),
-          p.angular_velocity[i], Vec3::Zero(), p.mass[i], dt_, s.wall_shear[slot]);
-      s.wall_touching[slot] = 1;
-      f += c.force_on_i;
-      tq += c.torque_on_i;
-    }
-    p.force[i] = f + p.mass[i] * gravity_;
+    add_wall_forces(s, i, f, tq);
+    f += p.mass[i] * gravity_;
+    p.force[i] = f;
     p.torque[i] = tq;
+    // Free spheres take their second half kick here; members wait for their body.
+    if (kick && p.body[i] < 0) {
+      p.velocity[i] += (half / p.mass[i]) * f;
+      p.angular_velocity[i] += (half / p.inertia[i]) * tq;
+    }
+  }
+  if (s.bodies.size() > 0) {
+    bodies::gather_forces(s.bodies, p);
+    if (kick) bodies::final_integrate(s.bodies, p, dt_);
   }
 }
 
-void DemStepper::integrate_second_half(SimulationState& s) {
-  auto& p = s.particles;
-  const int n = static_cast<int>(p.size());
-  const double half = 0.5 * dt_;
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (int i = 0; i < n; ++i) {
-    if (p.body[i] >= 0) continue;
-    p.velocity[i] += (half / p.mass[i]) * p.force[i];
-    p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const {
+  const auto& p = s.particles;
+  const double r = p.radius[i];
+  for (int w = 0; w < walls_.count; ++w) {
+    const contact::Wall& wall = walls_.walls[w];
+    const std::size_t slot = static_cast<std::size_t>(i) * contact::kWallSlots + walls_.slot[w];
+    const double overlap = contact::wall_overlap(wall, p.position[i][wall.axis], r);
+    if (overlap <= 0.0) {
+      if (s.wall_touching[slot]) {
+        s.wall_shear[slot] = Vec3::Zero();
+        s.wall_touching[slot] = 0;
+      }
+      continue;
+    }
+    Vec3 normal = Vec3::Zero();
+    normal[wall.axis] = wall.outward;
+    const contact::ContactForce c = contact::sphere_contact(
+        model_, model_.wall_friction, normal, overlap, r, 0.0, p.velocity[i], Vec3::Zero(),
+        p.angular_velocity[i], Vec3::Zero(), p.mass[i], dt_, s.wall_shear[slot]);
+    s.wall_touching[slot] = 1;
+    f += c.force_on_i;
+    tq += c.torque_on_i;
   }
-  if (s.bodies.size() > 0) bodies::final_integrate(s.bodies, p, dt_);
 }
 
 }  // namespace hotbed::sim

@@ -10,6 +10,7 @@
 // list and summed in thread order, so results depend on the thread count but never on the
 // scheduling.
 
+#include <cstdint>
 #include <vector>
 
 #include "hotbed/contact/contact_model.h"
@@ -33,17 +34,24 @@ class DemStepper {
   int threads() const { return threads_; }
 
  private:
-  void integrate_first_half(SimulationState& s);
-  void update_neighbors(SimulationState& s);
+  /// Half kick and drift of every sphere and body; true when the Verlet list needs a rebuild.
+  bool integrate_first_half(SimulationState& s);
+  /// Sorts the spheres spatially, then rebuilds the list and carries the pair history over.
+  void rebuild_neighbors(SimulationState& s);
+  /// Reorders the spheres (and everything indexed by sphere); returns new_of_old.
+  std::vector<std::int32_t> sort_spatially(SimulationState& s) const;
+  /// Pair, wall and gravity forces for the current positions (no kick).
   void compute_forces(SimulationState& s);
   void compute_pair_forces(SimulationState& s);
-  void sum_forces_and_walls(SimulationState& s);
-  void integrate_second_half(SimulationState& s);
+  /// Sums the thread buffers, adds walls and gravity, and with `kick` the second half kick.
+  void finish_forces_and_integrate(SimulationState& s, bool kick);
+  void add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const;
 
   contact::ContactModel model_;
   contact::WallSet walls_;
   Vec3 gravity_;
   double dt_;
+  Vec3 box_lo_, box_hi_;
   int threads_;
   // Force and torque buffers of threads 1..T−1; thread 0 writes into the particle store.
   std::vector<std::vector<Vec3>> force_buffers_;

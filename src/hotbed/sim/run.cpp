@@ -168,8 +168,21 @@ Status Runner::emit_frame() {
 }
 
 Status Runner::write_snapshot() {
+  // Snapshots list the spheres in id order, whatever order the engine keeps them in.
+  const auto& p = state_.particles;
+  const std::vector<std::int32_t> at = p.index_by_id();
+  std::vector<Vec3> x(at.size()), v(at.size());
+  std::vector<double> r(at.size()), t(at.size());
+  std::vector<std::int32_t> body(at.size());
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    x[k] = p.position[at[k]];
+    v[k] = p.velocity[at[k]];
+    r[k] = p.radius[at[k]];
+    t[k] = p.temperature[at[k]];
+    body[k] = p.body[at[k]];
+  }
   if (Status s = results_->write_snapshot(static_cast<int>(state_.snapshots_written), state_.time,
-                                          state_.particles);
+                                          io::SnapshotData{x, v, r, t, body});
       !s.ok())
     return s;
   ++state_.snapshots_written;

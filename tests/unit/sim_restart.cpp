@@ -1,0 +1,125 @@
+// A run restarted from its checkpoint equals the uninterrupted run bit for bit (DESIGN.md §3):
+// every particle field, the rigid bodies and the whole results timeseries. Also: the same case
+// and seed twice give identical results, and a bad case is refused before anything runs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hotbed/io/hdf5_file.h"
+#include "hotbed/sim/run.h"
+
+using namespace hotbed;
+namespace fs = std::filesystem;
+
+namespace {
+
+class Quiet : public sim::Observer {};
+
+params::CaseParams small_case(double duration) {
+  params::CaseParams p;
+  p.gas.enabled = p.energy.enabled = p.bridges.enabled = false;
+  p.settling.enabled = false;
+  p.geometry.width = 0.01;
+  p.geometry.height = 0.06;
+  p.insertion.species = {{150, 1.0e-3, 0, 368.15}, {150, 0.8e-3, 0, 368.15}};
+  p.agglomerates.glue_groups = {{0, 1, 2}};  // a rigid body from the start
+  p.numerics.duration = duration;
+  p.output.stats_interval = 0.0005;
+  p.output.snapshot_interval = 0.0025;
+  p.output.checkpoint_interval = 0.0025;
+  return p;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("hotbed_restart_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+Result<sim::RunSummary> run_case(const params::CaseParams& p, const fs::path& dir,
+                                 const fs::path& restart = {}) {
+  Quiet quiet;
+  sim::RunOptions o;
+  o.output_dir = dir;
+  o.threads = 2;
+  o.restart_from = restart;
+  o.case_json = "{}";
+  return sim::run(p, o, quiet);
+}
+
+template <typename T>
+std::vector<T> read(const fs::path& file, const std::string& path) {
+  auto f = io::Hdf5File::open(file);
+  EXPECT_TRUE(f.ok()) << file;
+  auto data = f->read<T>(path);
+  EXPECT_TRUE(data.ok()) << path << ": " << (data.ok() ? "" : data.error().message);
+  return data.ok() ? *data : std::vector<T>{};
+}
+
+void expect_same_state(const fs::path& a, const fs::path& b) {
+  for (const char* field : {"position", "velocity", "angular_velocity", "force", "torque"})
+    EXPECT_EQ(read<Vec3>(a, std::string("/particles/") + field),
+              read<Vec3>(b, std::string("/particles/") + field))
+        << field;
+  EXPECT_EQ(read<std::int32_t>(a, "/particles/id"), read<std::int32_t>(b, "/particles/id"));
+  EXPECT_EQ(read<Vec3>(a, "/bodies/angular_momentum"), read<Vec3>(b, "/bodies/angular_momentum"));
+  EXPECT_EQ(read<double>(a, "/bodies/orientation"), read<double>(b, "/bodies/orientation"));
+  EXPECT_EQ(read<Vec3>(a, "/pairs/shear"), read<Vec3>(b, "/pairs/shear"));
+}
+
+}  // namespace
+
+TEST(Restart, EqualsTheUninterruptedRunBitForBit) {
+  const fs::path whole = fresh_dir("whole"), split = fresh_dir("split");
+  auto first = run_case(small_case(0.01), whole);
+  ASSERT_TRUE(first.ok()) << first.error().to_string();
+  ASSERT_TRUE(run_case(small_case(0.005), split).ok());
+  auto resumed = run_case(small_case(0.01), split, split / "checkpoint.h5");
+  ASSERT_TRUE(resumed.ok()) << resumed.error().to_string();
+  EXPECT_EQ(resumed->steps, 20000);
+
+  expect_same_state(whole / "checkpoint.h5", split / "checkpoint.h5");
+  const fs::path ra = whole / "results.h5", rb = split / "results.h5";
+  const auto time = read<double>(ra, "/timeseries/time");
+  EXPECT_EQ(time.size(), 21u);
+  EXPECT_EQ(time, read<double>(rb, "/timeseries/time"));
+  EXPECT_EQ(read<double>(ra, "/timeseries/kinetic_energy"),
+            read<double>(rb, "/timeseries/kinetic_energy"));
+  EXPECT_EQ(read<std::int64_t>(ra, "/timeseries/contacts"),
+            read<std::int64_t>(rb, "/timeseries/contacts"));
+  EXPECT_EQ(read<Vec3>(ra, "/snapshots/000004/position"),
+            read<Vec3>(rb, "/snapshots/000004/position"));
+  // The bodies' members really moved as one: three members stayed glued.
+  const auto body = read<std::int32_t>(rb, "/snapshots/000004/body");
+  EXPECT_EQ(body[0], 0);
+  EXPECT_EQ(body[1], 0);
+  EXPECT_EQ(body[2], 0);
+  EXPECT_EQ(body[3], -1);
+}
+
+TEST(Restart, SameCaseAndSeedGiveIdenticalResults) {
+  const fs::path a = fresh_dir("same_a"), b = fresh_dir("same_b");
+  ASSERT_TRUE(run_case(small_case(0.002), a).ok());
+  ASSERT_TRUE(run_case(small_case(0.002), b).ok());
+  expect_same_state(a / "checkpoint.h5", b / "checkpoint.h5");
+  params::CaseParams other = small_case(0.002);
+  other.seed = 99;
+  const fs::path c = fresh_dir("other_seed");
+  ASSERT_TRUE(run_case(other, c).ok());
+  EXPECT_NE(read<Vec3>(a / "checkpoint.h5", "/particles/position"),
+            read<Vec3>(c / "checkpoint.h5", "/particles/position"));
+}
+
+TEST(Restart, InvalidCaseIsRefusedWithItsFields) {
+  params::CaseParams p = small_case(0.001);
+  p.numerics.dem_time_step = 1e-3;            // beyond the stability limit 2/ω0
+  p.agglomerates.glue_groups = {{0, 5000}};   // no sphere 5000
+  auto result = run_case(p, fresh_dir("invalid"));
+  ASSERT_FALSE(result.ok());
+  EXPECT_GE(result.error().fields.size(), 2u);
+  EXPECT_NE(result.error().to_string().find("numerics.dem_time_step"), std::string::npos)
+      << result.error().to_string();
+  EXPECT_NE(result.error().to_string().find("5000"), std::string::npos);
+}
