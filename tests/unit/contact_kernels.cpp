@@ -5,6 +5,7 @@
 
 #include "hotbed/contact/contact_model.h"
 #include "hotbed/contact/normal_spring_dashpot.h"
+#include "hotbed/contact/plane_contact.h"
 #include "hotbed/contact/sphere_contact.h"
 #include "hotbed/contact/tangential_history.h"
 #include "hotbed/contact/walls.h"
@@ -97,4 +98,33 @@ TEST(Walls, OverlapAndOrientation) {
   const WallSet fewer = make_walls(g);
   EXPECT_EQ(fewer.count, 4);
   EXPECT_EQ(fewer.slot[2], 3) << "slots keep their meaning when a wall is off";
+}
+
+TEST(PlaneContact, EqualsTheGeneralSphereContactWithAWallAsSphere) {
+  const ContactModel m = make_contact_model(params::ContactParams{});
+  const double r = 4e-4, mass = 2.466e-7, overlap = 3e-6;
+  const Vec3 v(0.03, -0.02, 0.05), w(40.0, -25.0, 10.0);
+  const double eta = m.damping_per_sqrt_mass * std::sqrt(mass);
+  for (double outward : {-1.0, 1.0}) {
+    for (int axis = 0; axis < 3; ++axis) {
+      Vec3 n = Vec3::Zero();
+      n[axis] = outward;
+      Vec3 shear_general = Vec3::Zero(), shear_plane = Vec3::Zero();
+      ContactForce general{}, plane{};
+      for (int step = 0; step < 50; ++step) {  // sticking first, then sliding
+        general = sphere_contact(m, m.wall_friction, n, overlap, r, 0.0, v, Vec3::Zero(), w,
+                                 Vec3::Zero(), mass, 1e-5, shear_general);
+        plane = axis == 0   ? plane_contact<0>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane)
+                : axis == 1 ? plane_contact<1>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane)
+                            : plane_contact<2>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane);
+        for (int k = 0; k < 3; ++k) {
+          ASSERT_NEAR(plane.force_on_i[k], general.force_on_i[k], 1e-15) << axis << " " << step;
+          ASSERT_NEAR(plane.torque_on_i[k], general.torque_on_i[k], 1e-18) << axis << " " << step;
+        }
+      }
+      EXPECT_NEAR((shear_plane - shear_general).norm(), 0.0, 1e-15);
+      const Vec3 tangential = plane.force_on_i - plane.force_on_i[axis] * n.cwiseAbs();
+      EXPECT_NEAR(tangential.norm(), 0.3 * 800.0 * overlap, 1e-12) << "the run ends sliding";
+    }
+  }
 }

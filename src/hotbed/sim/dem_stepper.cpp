@@ -5,6 +5,7 @@
 
 #include "hotbed/bodies/rigid_integration.h"
 #include "hotbed/contact/normal_spring_dashpot.h"
+#include "hotbed/contact/plane_contact.h"
 #include "hotbed/contact/sphere_contact.h"
 #include "hotbed/neighbor/spatial_order.h"
 
@@ -48,7 +49,13 @@ DemStepper::DemStepper(const params::CaseParams& p, int threads)
       force_buffers_(threads_ - 1),
       torque_buffers_(threads_ - 1) {}
 
+int DemStepper::threads_for(std::size_t particles, int requested) {
+  const int useful = static_cast<int>(particles / kMinParticlesPerThread);
+  return std::clamp(useful, 1, std::max(1, requested));
+}
+
 void DemStepper::prepare(SimulationState& s) {
+  team_ = threads_for(s.particles.size(), threads_);
   if (s.wall_shear.size() != s.particles.size() * contact::kWallSlots) s.reset_wall_history();
   sort_spatially(s);
   s.neighbors.build(s.particles.position, s.particles.radius);
@@ -57,6 +64,7 @@ void DemStepper::prepare(SimulationState& s) {
 }
 
 void DemStepper::step(SimulationState& s) {
+  team_ = threads_for(s.particles.size(), threads_);
   const bool moved_far = integrate_first_half(s);
   if (moved_far) rebuild_neighbors(s);
   compute_pair_forces(s);
@@ -73,7 +81,7 @@ bool DemStepper::integrate_first_half(SimulationState& s) {
   const double limit2 = 0.25 * s.neighbors.skin() * s.neighbors.skin();
   bool moved_far = x_build.size() != p.size();
   // The displacement check of the Verlet list rides along with the drift.
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(|| : moved_far)
+#pragma omp parallel for schedule(static) num_threads(team_) reduction(|| : moved_far)
   for (int i = 0; i < n; ++i) {
     if (p.body[i] < 0) {  // members move with their body below
       p.velocity[i] += (half / p.mass[i]) * p.force[i];
@@ -132,7 +140,7 @@ void DemStepper::compute_pair_forces(SimulationState& s) {
   const int n = static_cast<int>(p.size());
   for (auto& b : force_buffers_) b.resize(p.size());
   for (auto& b : torque_buffers_) b.resize(p.size());
-#pragma omp parallel num_threads(threads_)
+#pragma omp parallel num_threads(team_)
   {
     const int t = thread_id();
     int threads = 1;
@@ -185,7 +193,7 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick) {
   const int n = static_cast<int>(p.size());
   const int extra = active_buffers_;
   const double half = 0.5 * dt_;
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp parallel for schedule(static) num_threads(team_)
   for (int i = 0; i < n; ++i) {
     Vec3 f = p.force[i];
     Vec3 tq = p.torque[i];
@@ -212,6 +220,7 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick) {
 void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const {
   const auto& p = s.particles;
   const double r = p.radius[i];
+  double eta_n = -1.0;  // computed on the first wall touched: one square root per sphere
   for (int w = 0; w < walls_.count; ++w) {
     const contact::Wall& wall = walls_.walls[w];
     const std::size_t slot = static_cast<std::size_t>(i) * contact::kWallSlots + walls_.slot[w];
@@ -223,11 +232,22 @@ void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) c
       }
       continue;
     }
-    Vec3 normal = Vec3::Zero();
-    normal[wall.axis] = wall.outward;
-    const contact::ContactForce c = contact::sphere_contact(
-        model_, model_.wall_friction, normal, overlap, r, 0.0, p.velocity[i], Vec3::Zero(),
-        p.angular_velocity[i], Vec3::Zero(), p.mass[i], dt_, s.wall_shear[slot]);
+    if (eta_n < 0.0) eta_n = model_.damping_per_sqrt_mass * std::sqrt(p.mass[i]);
+    const Vec3& v = p.velocity[i];
+    const Vec3& omega = p.angular_velocity[i];
+    Vec3& shear = s.wall_shear[slot];
+    contact::ContactForce c;
+    switch (wall.axis) {
+      case 0:
+        c = contact::plane_contact<0>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear);
+        break;
+      case 1:
+        c = contact::plane_contact<1>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear);
+        break;
+      default:
+        c = contact::plane_contact<2>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear);
+        break;
+    }
     s.wall_touching[slot] = 1;
     f += c.force_on_i;
     tq += c.torque_on_i;

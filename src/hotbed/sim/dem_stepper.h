@@ -30,6 +30,12 @@ class DemStepper {
   /// Advances one DEM step.
   void step(SimulationState& s);
 
+  /// Threads worth using for `particles` spheres: below kMinParticlesPerThread spheres per
+  /// thread the synchronisation of a step costs more than the thread saves. A pure function of
+  /// the case and the request, so runs stay reproducible.
+  static int threads_for(std::size_t particles, int requested);
+  static constexpr std::size_t kMinParticlesPerThread = 1000;
+
   double time_step() const { return dt_; }
   int threads() const { return threads_; }
 
@@ -52,7 +58,8 @@ class DemStepper {
   Vec3 gravity_;
   double dt_;
   Vec3 box_lo_, box_hi_;
-  int threads_;
+  int threads_;   ///< requested
+  int team_ = 1;  ///< used for the current particle count
   // Force and torque buffers of threads 1..T−1; thread 0 writes into the particle store.
   std::vector<std::vector<Vec3>> force_buffers_;
   std::vector<std::vector<Vec3>> torque_buffers_;
