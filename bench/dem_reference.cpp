@@ -48,9 +48,11 @@ int main(int argc, char** argv) {
   const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.wall_touching, 2);
   const double n = static_cast<double>(s.particles.size());
   std::printf("hotbed %s %d %.0f\n", phase.c_str(), threads, n * steps / seconds);
-  std::fprintf(stderr, "# hotbed %s threads=%d loop=%.3fs builds=%lld contacts/particle=%.3f\n",
+  std::fprintf(stderr,
+               "# hotbed %s threads=%d loop=%.3fs builds=%lld contacts/particle=%.3f "
+               "wall contacts/particle=%.3f\n",
                phase.c_str(), threads, seconds,
                static_cast<long long>(s.neighbors.builds() - builds_before),
-               2.0 * frame.contacts / n);
+               2.0 * frame.contacts / n, frame.wall_contacts / n);
   return 0;
 }

@@ -24,3 +24,9 @@ foreach(tier unit physics service slow)
                          ENVIRONMENT "OMP_NUM_THREADS=2")
   endforeach()
 endforeach()
+
+# The CLI end to end, read back with h5py (Debian's python3-h5py, hence /usr/bin/python3).
+add_test(NAME unit.cli_hotbed_run
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hotbed_run.py
+                 $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR})
+set_tests_properties(unit.cli_hotbed_run PROPERTIES LABELS unit)

@@ -114,9 +114,16 @@ TEST(PlaneContact, EqualsTheGeneralSphereContactWithAWallAsSphere) {
       for (int step = 0; step < 50; ++step) {  // sticking first, then sliding
         general = sphere_contact(m, m.wall_friction, n, overlap, r, 0.0, v, Vec3::Zero(), w,
                                  Vec3::Zero(), mass, 1e-5, shear_general);
-        plane = axis == 0   ? plane_contact<0>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane)
-                : axis == 1 ? plane_contact<1>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane)
-                            : plane_contact<2>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane);
+        plane = ContactForce{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+        if (axis == 0)
+          plane_contact<0>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane,
+                           plane.force_on_i, plane.torque_on_i);
+        else if (axis == 1)
+          plane_contact<1>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane,
+                           plane.force_on_i, plane.torque_on_i);
+        else
+          plane_contact<2>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane,
+                           plane.force_on_i, plane.torque_on_i);
         for (int k = 0; k < 3; ++k) {
           ASSERT_NEAR(plane.force_on_i[k], general.force_on_i[k], 1e-15) << axis << " " << step;
           ASSERT_NEAR(plane.torque_on_i[k], general.torque_on_i[k], 1e-18) << axis << " " << step;

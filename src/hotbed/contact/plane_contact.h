@@ -8,49 +8,54 @@
 //   torque on the sphere: (r n) × f_t
 
 #include "hotbed/contact/contact_model.h"
-#include "hotbed/contact/sphere_contact.h"
-#include "hotbed/contact/tangential_history.h"
+#include <cmath>
+
 #include "hotbed/core/vec3.h"
 
 namespace hotbed::contact {
 
-/// Contact of a sphere (radius r [m], velocity v, angular velocity w) with the plane whose
-/// unit normal from the sphere towards the wall is outward · e_Axis; δ > 0 [m]; eta_n [kg/s].
+/// Adds to `force` [N] and `torque` [N m] the contact of a sphere (radius r [m], velocity v,
+/// angular velocity w) with the plane whose unit normal from the sphere towards the wall is
+/// outward · e_Axis; δ > 0 [m]; eta_n [kg/s]. Works component by component (the normal is a
+/// coordinate axis), which also keeps the result out of memory round trips.
 template <int Axis>
-[[gnu::always_inline]] inline ContactForce plane_contact(const ContactModel& m, double outward,
-                                                         double overlap, double r, const Vec3& v,
-                                                         const Vec3& w, double eta_n, double dt,
-                                                         Vec3& shear) {
+[[gnu::always_inline]] inline void plane_contact(const ContactModel& m, double outward,
+                                                 double overlap, double r, const Vec3& v,
+                                                 const Vec3& w, double eta_n, double dt,
+                                                 Vec3& shear, Vec3& force, Vec3& torque) {
   constexpr int a1 = (Axis + 1) % 3, a2 = (Axis + 2) % 3;
   const double v_n = outward * v[Axis];
   const double f_spring = m.kn * overlap;
   // (r ω) × n has no component along n: only the two tangential axes move.
-  Vec3 v_t;
-  v_t[Axis] = 0.0;
-  v_t[a1] = v[a1] + r * outward * w[a2];
-  v_t[a2] = v[a2] - r * outward * w[a1];
-
-  shear[Axis] = 0.0;
-  shear += v_t * dt;
-  const double shear2 = shear.squaredNorm();
+  const double vt1 = v[a1] + r * outward * w[a2];
+  const double vt2 = v[a2] - r * outward * w[a1];
+  double s1 = shear[a1] + vt1 * dt;
+  double s2 = shear[a2] + vt2 * dt;
+  const double shear2 = s1 * s1 + s2 * s2;
   const double limit = m.wall_friction * f_spring;
-  Vec3 f_t;
+  double ft1, ft2;
   if (m.kt * m.kt * shear2 > limit * limit) {
-    const Vec3 direction = shear / std::sqrt(shear2);
-    shear = direction * (limit / m.kt);
-    f_t = -limit * direction;
+    const double inv = 1.0 / std::sqrt(shear2);
+    s1 *= inv;
+    s2 *= inv;
+    ft1 = -limit * s1;
+    ft2 = -limit * s2;
+    s1 *= limit / m.kt;
+    s2 *= limit / m.kt;
   } else {
-    f_t = -m.kt * shear - (m.tangential_damping_ratio * eta_n) * v_t;
+    const double eta_t = m.tangential_damping_ratio * eta_n;
+    ft1 = -m.kt * s1 - eta_t * vt1;
+    ft2 = -m.kt * s2 - eta_t * vt2;
   }
-  ContactForce c;
-  c.force_on_i = f_t;
-  c.force_on_i[Axis] = -(f_spring + eta_n * v_n) * outward;
+  shear[Axis] = 0.0;
+  shear[a1] = s1;
+  shear[a2] = s2;
+  force[Axis] -= (f_spring + eta_n * v_n) * outward;
+  force[a1] += ft1;
+  force[a2] += ft2;
   // (r n) × f_t with n = outward e_Axis.
-  c.torque_on_i[Axis] = 0.0;
-  c.torque_on_i[a1] = -r * outward * f_t[a2];
-  c.torque_on_i[a2] = r * outward * f_t[a1];
-  c.torque_on_j = Vec3::Zero();
-  return c;
+  torque[a1] -= r * outward * ft2;
+  torque[a2] += r * outward * ft1;
 }
 
 }  // namespace hotbed::contact

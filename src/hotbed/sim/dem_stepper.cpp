@@ -9,21 +9,10 @@
 #include "hotbed/contact/sphere_contact.h"
 #include "hotbed/neighbor/spatial_order.h"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace hotbed::sim {
 
 namespace {
-
-int thread_id() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
 
 // First particle of thread t's share when the half list is cut into equal numbers of entries.
 int range_begin(const neighbor::VerletList& list, int t, int threads) {
@@ -133,27 +122,44 @@ void DemStepper::compute_forces(SimulationState& s) {
   finish_forces_and_integrate(s, false);
 }
 
+void DemStepper::update_ranges(const neighbor::VerletList& list) {
+  if (ranges_list_builds_ == list.builds() && static_cast<int>(ranges_.size()) == team_ &&
+      ranges_entries_ == list.entries() && ranges_particles_ == list.particles())
+    return;
+  ranges_.assign(team_, ForceRange{});
+  for (int r = 0; r < team_; ++r) {
+    ForceRange& range = ranges_[r];
+    range.begin = range_begin(list, r, team_);
+    range.end = range_begin(list, r + 1, team_);
+    // Pairs are listed under their lower index, so the range writes to [begin, j_end).
+    range.j_end = range.end;
+    for (int i = range.begin; i < range.end; ++i)
+      for (int j : list.neighbors_of(i)) range.j_end = std::max(range.j_end, j + 1);
+  }
+  for (auto& b : force_buffers_) b.resize(list.particles());
+  for (auto& b : torque_buffers_) b.resize(list.particles());
+  ranges_list_builds_ = list.builds();
+  ranges_entries_ = list.entries();
+  ranges_particles_ = list.particles();
+}
+
 void DemStepper::compute_pair_forces(SimulationState& s) {
   auto& p = s.particles;
   const auto& list = s.neighbors;
   auto& h = s.pairs;
-  const int n = static_cast<int>(p.size());
-  for (auto& b : force_buffers_) b.resize(p.size());
-  for (auto& b : torque_buffers_) b.resize(p.size());
-#pragma omp parallel num_threads(team_)
-  {
-    const int t = thread_id();
-    int threads = 1;
-#ifdef _OPENMP
-    threads = omp_get_num_threads();
-#endif
-    if (t == 0) active_buffers_ = threads - 1;  // read after the region ends
-    Vec3* force = t == 0 ? p.force.data() : force_buffers_[t - 1].data();
-    Vec3* torque = t == 0 ? p.torque.data() : torque_buffers_[t - 1].data();
-    std::fill(force, force + n, Vec3::Zero());
-    std::fill(torque, torque + n, Vec3::Zero());
-    const int begin = range_begin(list, t, threads);
-    const int end = range_begin(list, t + 1, threads);
+  update_ranges(list);
+  const int ranges = static_cast<int>(ranges_.size());
+  // One range per thread, but a range's results go to its own buffer whichever thread runs
+  // it, so the sums never depend on the scheduling.
+#pragma omp parallel for schedule(static, 1) num_threads(team_)
+  for (int r = 0; r < ranges; ++r) {
+    const ForceRange range = ranges_[r];
+    Vec3* force = r == 0 ? p.force.data() : force_buffers_[r - 1].data();
+    Vec3* torque = r == 0 ? p.torque.data() : torque_buffers_[r - 1].data();
+    std::fill(force + range.begin, force + range.j_end, Vec3::Zero());
+    std::fill(torque + range.begin, torque + range.j_end, Vec3::Zero());
+    const int begin = range.begin;
+    const int end = range.end;
     for (int i = begin; i < end; ++i) {
       const Vec3 xi = p.position[i];
       const double ri = p.radius[i];
@@ -191,15 +197,18 @@ void DemStepper::compute_pair_forces(SimulationState& s) {
 void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick) {
   auto& p = s.particles;
   const int n = static_cast<int>(p.size());
-  const int extra = active_buffers_;
+  const int ranges = static_cast<int>(ranges_.size());
+  const int main_end = ranges > 0 ? ranges_[0].j_end : 0;
   const double half = 0.5 * dt_;
 #pragma omp parallel for schedule(static) num_threads(team_)
   for (int i = 0; i < n; ++i) {
-    Vec3 f = p.force[i];
-    Vec3 tq = p.torque[i];
-    for (int b = 0; b < extra; ++b) {
-      f += force_buffers_[b][i];
-      tq += torque_buffers_[b][i];
+    // Range 0 wrote into the store itself up to its j_end; the others into their buffers.
+    Vec3 f = i < main_end ? p.force[i] : Vec3::Zero();
+    Vec3 tq = i < main_end ? p.torque[i] : Vec3::Zero();
+    for (int r = 1; r < ranges; ++r) {
+      if (i < ranges_[r].begin || i >= ranges_[r].j_end) continue;
+      f += force_buffers_[r - 1][i];
+      tq += torque_buffers_[r - 1][i];
     }
     add_wall_forces(s, i, f, tq);
     f += p.mass[i] * gravity_;
@@ -236,21 +245,21 @@ void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) c
     const Vec3& v = p.velocity[i];
     const Vec3& omega = p.angular_velocity[i];
     Vec3& shear = s.wall_shear[slot];
-    contact::ContactForce c;
     switch (wall.axis) {
       case 0:
-        c = contact::plane_contact<0>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear);
+        contact::plane_contact<0>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear,
+                                  f, tq);
         break;
       case 1:
-        c = contact::plane_contact<1>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear);
+        contact::plane_contact<1>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear,
+                                  f, tq);
         break;
       default:
-        c = contact::plane_contact<2>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear);
+        contact::plane_contact<2>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear,
+                                  f, tq);
         break;
     }
     s.wall_touching[slot] = 1;
-    f += c.force_on_i;
-    tq += c.torque_on_i;
   }
 }
 

@@ -60,10 +60,18 @@ class DemStepper {
   Vec3 box_lo_, box_hi_;
   int threads_;   ///< requested
   int team_ = 1;  ///< used for the current particle count
-  // Force and torque buffers of threads 1..T−1; thread 0 writes into the particle store.
+  // The half list cut into one range of spheres per thread, with equal numbers of entries.
+  struct ForceRange {
+    int begin = 0, end = 0;  ///< spheres i of the range
+    int j_end = 0;           ///< one past the highest sphere the range writes to
+  };
+  void update_ranges(const neighbor::VerletList& list);
+  std::vector<ForceRange> ranges_;
+  std::int64_t ranges_list_builds_ = -1, ranges_entries_ = -1;
+  int ranges_particles_ = -1;
+  // Force and torque buffers of ranges 1..T−1; range 0 writes into the particle store.
   std::vector<std::vector<Vec3>> force_buffers_;
   std::vector<std::vector<Vec3>> torque_buffers_;
-  int active_buffers_ = 0;  ///< buffers written by the last pair-force pass
 };
 
 }  // namespace hotbed::sim
