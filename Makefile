@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 OUT ?= out/demo
 
-.PHONY: all deps configure build test test-slow demo bench clean
+.PHONY: all deps configure build test test-slow format format-check demo bench clean
 
 all: build
 
@@ -16,7 +16,7 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-test: build
+test: build format-check
 	@cd $(BUILD) && ctest -LE slow --output-on-failure -j $(JOBS)
 
 test-slow: build
@@ -27,6 +27,14 @@ demo: build
 
 bench: build
 	@bench/dem_reference.sh --threads $(JOBS)
+
+SOURCES = $(shell git ls-files '*.cpp' '*.h' 2>/dev/null)
+
+format:
+	@clang-format -i $(SOURCES)
+
+format-check: deps
+	@clang-format --dry-run -Werror $(SOURCES) && echo "clang-format: clean"
 
 clean:
 	@rm -rf $(BUILD)

@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
   p.contact.tangential_damping_ratio = 0.0;
   p.insertion.kind = params::InsertionKind::kFile;
   p.insertion.file = argv[2];
-  sim::SimulationState s(Vec3::Zero(), Vec3(p.geometry.width, p.geometry.thickness,
-                                            p.geometry.height),
+  sim::SimulationState s(Vec3::Zero(),
+                         Vec3(p.geometry.width, p.geometry.thickness, p.geometry.height),
                          p.numerics.neighbor_skin);
   if (Status st = particles::insert_particles(p, s.particles, ""); !st.ok()) {
     std::fprintf(stderr, "%s\n", st.error().to_string().c_str());

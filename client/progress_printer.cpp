@@ -11,9 +11,12 @@ std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
   char buf[32];
-  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
-  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%lds", s);
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  else if (s >= 60)
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%lds", s);
   return buf;
 }
 
@@ -73,7 +76,10 @@ void ProgressPrinter::on_log(const std::string& line) {
     std::string escaped;
     for (char c : line) {
       if (c == '"' || c == '\\') escaped += '\\';
-      if (c == '\n') { escaped += "\\n"; continue; }
+      if (c == '\n') {
+        escaped += "\\n";
+        continue;
+      }
       escaped += c;
     }
     std::fprintf(out_, "{\"event\":\"log\",\"line\":\"%s\"}\n", escaped.c_str());

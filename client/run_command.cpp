@@ -108,14 +108,14 @@ int run_case(const RunArgs& args) {
     return 1;
   }
   const bool completed = summary->status == sim::RunStatus::kCompleted;
-  const double rate = summary->wall_seconds > 0 ? summary->particle_steps / summary->wall_seconds
-                                                : 0.0;
+  const double rate =
+      summary->wall_seconds > 0 ? summary->particle_steps / summary->wall_seconds : 0.0;
   if (args.json) {
-    std::printf("{\"event\":\"done\",\"state\":\"%s\",\"time_s\":%.6g,\"steps\":%lld,"
-                "\"wall_seconds\":%.3f,\"particle_steps_per_s\":%.4g,\"output\":\"%s\"}\n",
-                completed ? "SUCCEEDED" : "STOPPED", summary->time,
-                static_cast<long long>(summary->steps), summary->wall_seconds, rate,
-                args.output_dir.c_str());
+    std::printf(
+        "{\"event\":\"done\",\"state\":\"%s\",\"time_s\":%.6g,\"steps\":%lld,"
+        "\"wall_seconds\":%.3f,\"particle_steps_per_s\":%.4g,\"output\":\"%s\"}\n",
+        completed ? "SUCCEEDED" : "STOPPED", summary->time, static_cast<long long>(summary->steps),
+        summary->wall_seconds, rate, args.output_dir.c_str());
   } else {
     std::printf("%s at t = %.4f s after %lld steps, %.1f s wall (%.3g particle-steps/s)\n",
                 completed ? "finished" : "stopped (checkpoint written)", summary->time,

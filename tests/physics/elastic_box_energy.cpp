@@ -57,9 +57,10 @@ TEST(ElasticBox, TotalEnergyDriftBelow1e4Over1e5Steps) {
   for (int iz = 0; iz < 6; ++iz)
     for (int iy = 0; iy < 2; ++iy)
       for (int ix = 0; ix < 4; ++ix)
-        s.particles.add(Vec3(0.0008 + 0.0014 * ix, 0.0008 + 0.0014 * iy, 0.0008 + 0.0014 * iz),
-                        Vec3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)),
-                        Vec3::Zero(), 0.4e-3, 920, 368.15, 0);
+        s.particles.add(
+            Vec3(0.0008 + 0.0014 * ix, 0.0008 + 0.0014 * iy, 0.0008 + 0.0014 * iz),
+            Vec3(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1)),
+            Vec3::Zero(), 0.4e-3, 920, 368.15, 0);
   sim::DemStepper stepper(p, 2);
   stepper.prepare(s);
   const Energies start = energies(s, p);

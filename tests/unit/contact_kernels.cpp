@@ -91,9 +91,9 @@ TEST(Walls, OverlapAndOrientation) {
   params::GeometryParams g;
   const WallSet set = make_walls(g);
   ASSERT_EQ(set.count, 5);
-  EXPECT_DOUBLE_EQ(wall_overlap(set.walls[0], 2e-4, 5e-4), 3e-4);        // x = 0
+  EXPECT_DOUBLE_EQ(wall_overlap(set.walls[0], 2e-4, 5e-4), 3e-4);           // x = 0
   EXPECT_NEAR(wall_overlap(set.walls[1], 0.06 - 2e-4, 5e-4), 3e-4, 1e-17);  // x = width
-  EXPECT_LT(wall_overlap(set.walls[4], 0.01, 5e-4), 0.0);                 // above the plate
+  EXPECT_LT(wall_overlap(set.walls[4], 0.01, 5e-4), 0.0);                   // above the plate
   g.walls.y_low = false;
   const WallSet fewer = make_walls(g);
   EXPECT_EQ(fewer.count, 4);
@@ -116,14 +116,14 @@ TEST(PlaneContact, EqualsTheGeneralSphereContactWithAWallAsSphere) {
                                  Vec3::Zero(), mass, 1e-5, shear_general);
         plane = ContactForce{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
         if (axis == 0)
-          plane_contact<0>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane,
-                           plane.force_on_i, plane.torque_on_i);
+          plane_contact<0>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane, plane.force_on_i,
+                           plane.torque_on_i);
         else if (axis == 1)
-          plane_contact<1>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane,
-                           plane.force_on_i, plane.torque_on_i);
+          plane_contact<1>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane, plane.force_on_i,
+                           plane.torque_on_i);
         else
-          plane_contact<2>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane,
-                           plane.force_on_i, plane.torque_on_i);
+          plane_contact<2>(m, outward, overlap, r, v, w, eta, 1e-5, shear_plane, plane.force_on_i,
+                           plane.torque_on_i);
         for (int k = 0; k < 3; ++k) {
           ASSERT_NEAR(plane.force_on_i[k], general.force_on_i[k], 1e-15) << axis << " " << step;
           ASSERT_NEAR(plane.torque_on_i[k], general.torque_on_i[k], 1e-18) << axis << " " << step;

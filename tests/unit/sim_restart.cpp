@@ -114,8 +114,8 @@ TEST(Restart, SameCaseAndSeedGiveIdenticalResults) {
 
 TEST(Restart, InvalidCaseIsRefusedWithItsFields) {
   params::CaseParams p = small_case(0.001);
-  p.numerics.dem_time_step = 1e-3;            // beyond the stability limit 2/ω0
-  p.agglomerates.glue_groups = {{0, 5000}};   // no sphere 5000
+  p.numerics.dem_time_step = 1e-3;           // beyond the stability limit 2/ω0
+  p.agglomerates.glue_groups = {{0, 5000}};  // no sphere 5000
   auto result = run_case(p, fresh_dir("invalid"));
   ASSERT_FALSE(result.ok());
   EXPECT_GE(result.error().fields.size(), 2u);

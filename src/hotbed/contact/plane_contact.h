@@ -7,9 +7,9 @@
 //   f = −(kn δ + η_n v_n) n + f_t,   v_n = v·n,   v_c = v + r ω × n,   v_t = v_c − (v_c·n) n
 //   torque on the sphere: (r n) × f_t
 
-#include "hotbed/contact/contact_model.h"
 #include <cmath>
 
+#include "hotbed/contact/contact_model.h"
 #include "hotbed/core/vec3.h"
 
 namespace hotbed::contact {

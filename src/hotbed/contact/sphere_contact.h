@@ -24,10 +24,12 @@ struct ContactForce {
 };
 
 // Always inlined: the pair and wall loops then specialise it (a wall has v_j = ω_j = 0).
-[[gnu::always_inline]] inline ContactForce sphere_contact(const ContactModel& m, double friction, const Vec3& n,
-                                   double overlap, double r_i, double r_j, const Vec3& v_i,
-                                   const Vec3& v_j, const Vec3& w_i, const Vec3& w_j,
-                                   double m_eff, double dt, Vec3& shear) {
+[[gnu::always_inline]] inline ContactForce sphere_contact(const ContactModel& m, double friction,
+                                                          const Vec3& n, double overlap, double r_i,
+                                                          double r_j, const Vec3& v_i,
+                                                          const Vec3& v_j, const Vec3& w_i,
+                                                          const Vec3& w_j, double m_eff, double dt,
+                                                          Vec3& shear) {
   const Vec3 v_r = v_i - v_j;
   const double v_n = v_r.dot(n);
   const double eta_n = m.damping_per_sqrt_mass * std::sqrt(m_eff);

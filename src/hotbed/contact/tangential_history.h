@@ -6,7 +6,8 @@
 //   1. rotate the stored displacement δt [m] into the current tangent plane, keeping |δt|;
 //   2. δt += v_t Δt;
 //   3. trial force  f_t = −kt δt − η_t v_t  [N] (on i);
-//   4. if kt|δt| > μ f_n,spring (f_n,spring = kn δ) the contact slides: f_t = −μ f_n,spring δt/|δt|,
+//   4. if kt|δt| > μ f_n,spring (f_n,spring = kn δ) the contact slides: f_t = −μ f_n,spring
+//   δt/|δt|,
 //      δt rescaled to μ f_n,spring / kt, and no tangential damping.
 // Defaults kt = (2/7) kn, η_t = ½ η_n. The history is erased when the contact opens.
 
@@ -17,9 +18,9 @@
 namespace hotbed::contact {
 
 struct TangentialCoefficients {
-  double kt;      ///< [N/m]
-  double eta_t;   ///< [kg/s]
-  double mu;      ///< sliding friction [-]
+  double kt;     ///< [N/m]
+  double eta_t;  ///< [kg/s]
+  double mu;     ///< sliding friction [-]
 };
 
 /// Updates the stored displacement `shear` in place and returns the tangential force on i [N].

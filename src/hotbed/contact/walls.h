@@ -11,9 +11,9 @@
 namespace hotbed::contact {
 
 struct Wall {
-  int axis;          ///< 0 = x, 1 = y, 2 = z
-  double position;   ///< plane coordinate [m]
-  double outward;    ///< +1: the wall bounds the coordinate from above; −1: from below
+  int axis;         ///< 0 = x, 1 = y, 2 = z
+  double position;  ///< plane coordinate [m]
+  double outward;   ///< +1: the wall bounds the coordinate from above; −1: from below
 };
 
 /// Index of each wall in the per-sphere wall history: x_low, x_high, y_low, y_high, bottom.

@@ -15,30 +15,30 @@ namespace hotbed::params {
 /// A particle material (PHYSICS.md §1, §5).
 struct MaterialParams {
   std::string name = "polyethylene";
-  double density = 920.0;                  ///< [kg/m³]
-  double heat_capacity = 2010.0;           ///< [J/(kg K)]
-  double tensile_strength = 30e6;          ///< σ [Pa], bridge tensile strength
-  double surface_tension = 0.0275;         ///< γ [N/m]
-  double softening_temperature = 368.15;   ///< T_soft [K]; bridges grow only above it
-  double viscosity_prefactor = 9.18e-17;   ///< μ0 [Pa s] in μ_p = μ0 exp(Es/(R T))
-  double activation_energy = 162.4e3;      ///< Es [J/mol]
+  double density = 920.0;                 ///< [kg/m³]
+  double heat_capacity = 2010.0;          ///< [J/(kg K)]
+  double tensile_strength = 30e6;         ///< σ [Pa], bridge tensile strength
+  double surface_tension = 0.0275;        ///< γ [N/m]
+  double softening_temperature = 368.15;  ///< T_soft [K]; bridges grow only above it
+  double viscosity_prefactor = 9.18e-17;  ///< μ0 [Pa s] in μ_p = μ0 exp(Es/(R T))
+  double activation_energy = 162.4e3;     ///< Es [J/mol]
 };
 
 /// One species of the random insertion: `count` spheres of one diameter and material.
 struct SpeciesParams {
   int count = 0;
-  double diameter = 1e-3;                  ///< [m]
-  int material = 0;                        ///< index into CaseParams::materials
-  double temperature = 368.15;             ///< initial temperature [K]
+  double diameter = 1e-3;       ///< [m]
+  int material = 0;             ///< index into CaseParams::materials
+  double temperature = 368.15;  ///< initial temperature [K]
 };
 
 /// One explicitly placed particle.
 struct ExplicitParticle {
-  Vec3 position = Vec3::Zero();            ///< [m]
-  Vec3 velocity = Vec3::Zero();            ///< [m/s]
-  Vec3 angular_velocity = Vec3::Zero();    ///< [rad/s]
-  double diameter = 1e-3;                  ///< [m]
-  double temperature = 368.15;             ///< [K]
+  Vec3 position = Vec3::Zero();          ///< [m]
+  Vec3 velocity = Vec3::Zero();          ///< [m/s]
+  Vec3 angular_velocity = Vec3::Zero();  ///< [rad/s]
+  double diameter = 1e-3;                ///< [m]
+  double temperature = 368.15;           ///< [K]
   int material = 0;
 };
 
@@ -49,45 +49,45 @@ struct InsertionParams {
   InsertionKind kind = InsertionKind::kRandom;
   // random: non-overlapping placement in an axis-aligned region
   std::vector<SpeciesParams> species;
-  Vec3 region_min = Vec3::Zero();          ///< [m]; defaults to the bed
-  Vec3 region_max = Vec3::Zero();          ///< [m]; zero box means "the whole bed"
+  Vec3 region_min = Vec3::Zero();  ///< [m]; defaults to the bed
+  Vec3 region_max = Vec3::Zero();  ///< [m]; zero box means "the whole bed"
   int max_attempts_per_particle = 10000;
   // explicit list
   std::vector<ExplicitParticle> particles;
   // file: CSV or LAMMPS `atom_style sphere` data
   std::string file;
-  double file_temperature = 368.15;        ///< [K] for files without temperatures
-  std::vector<int> file_type_material;     ///< LAMMPS atom type (1-based) → material; empty: all 0
+  double file_temperature = 368.15;     ///< [K] for files without temperatures
+  std::vector<int> file_type_material;  ///< LAMMPS atom type (1-based) → material; empty: all 0
 };
 
 /// Which of the five walls of the pseudo-2-D bed exist. The top is open.
 struct WallsParams {
-  bool x_low = true, x_high = true;        ///< side walls x = 0 and x = width
-  bool y_low = true, y_high = true;        ///< front and back plates y = 0 and y = thickness
-  bool bottom = true;                      ///< distributor plate z = 0
+  bool x_low = true, x_high = true;  ///< side walls x = 0 and x = width
+  bool y_low = true, y_high = true;  ///< front and back plates y = 0 and y = thickness
+  bool bottom = true;                ///< distributor plate z = 0
 };
 
 /// The rectangular bed (PHYSICS.md §1).
 struct GeometryParams {
-  double width = 0.06;                     ///< x [m]
-  double thickness = 0.001;                ///< y [m]
-  double height = 0.24;                    ///< z [m]
+  double width = 0.06;       ///< x [m]
+  double thickness = 0.001;  ///< y [m]
+  double height = 0.24;      ///< z [m]
   WallsParams walls;
 };
 
 /// Soft-sphere contact law (PHYSICS.md §2).
 struct ContactParams {
-  double normal_stiffness = 800.0;         ///< kn [N/m]
-  double restitution = 0.9;                ///< e, (0, 1]
-  double friction = 0.3;                   ///< μ sliding friction [-]
+  double normal_stiffness = 800.0;                ///< kn [N/m]
+  double restitution = 0.9;                       ///< e, (0, 1]
+  double friction = 0.3;                          ///< μ sliding friction [-]
   double tangential_stiffness_ratio = 2.0 / 7.0;  ///< kt / kn
-  double tangential_damping_ratio = 0.5;   ///< η_t / η_n
-  double wall_friction = 0.3;              ///< μ for sphere–wall contacts
+  double tangential_damping_ratio = 0.5;          ///< η_t / η_n
+  double wall_friction = 0.3;                     ///< μ for sphere–wall contacts
 };
 
 struct GravityParams {
   bool enabled = true;
-  Vec3 acceleration{0.0, 0.0, -9.81};      ///< g [m/s²]
+  Vec3 acceleration{0.0, 0.0, -9.81};  ///< g [m/s²]
 };
 
 enum class DragModel { kGidaspow, kHuilinGidaspow };
@@ -98,20 +98,20 @@ enum class GasProperties { kTable, kPhysicalAir };
 struct GasParams {
   bool enabled = true;
   GasProperties properties = GasProperties::kTable;
-  double viscosity = 1.85e-5;              ///< μ_g [Pa s] (table value)
-  double conductivity = 0.029;             ///< k_g [W/(m K)]
-  double heat_capacity = 1.8e3;            ///< cp_g [J/(kg K)]
-  double density = 0.0;                    ///< ρ_g [kg/m³]; 0: ideal gas at inlet T and pressure
-  double molar_mass = 0.028965;            ///< [kg/mol] for the ideal-gas density
-  double outlet_pressure = 101325.0;       ///< [Pa]
+  double viscosity = 1.85e-5;         ///< μ_g [Pa s] (table value)
+  double conductivity = 0.029;        ///< k_g [W/(m K)]
+  double heat_capacity = 1.8e3;       ///< cp_g [J/(kg K)]
+  double density = 0.0;               ///< ρ_g [kg/m³]; 0: ideal gas at inlet T and pressure
+  double molar_mass = 0.028965;       ///< [kg/mol] for the ideal-gas density
+  double outlet_pressure = 101325.0;  ///< [Pa]
   double inlet_superficial_velocity = 0.75;  ///< U [m/s]
-  double inlet_temperature = 383.15;       ///< [K]
+  double inlet_temperature = 383.15;         ///< [K]
   int cells_x = 20;
   int cells_z = 80;
   DragModel drag = DragModel::kGidaspow;
   SideWallCondition side_walls = SideWallCondition::kNoSlip;
-  double voidage_floor = 0.3;              ///< ε clamp for the solver only
-  double initial_temperature = 368.15;     ///< [K] gas in the bed at gas-on
+  double voidage_floor = 0.3;           ///< ε clamp for the solver only
+  double initial_temperature = 368.15;  ///< [K] gas in the bed at gas-on
 };
 
 enum class NusseltModel { kRanzMarshall, kGunn };
@@ -131,7 +131,7 @@ struct BridgeParams {
   bool enabled = true;
   BridgeRadius radius = BridgeRadius::kReduced;
   BridgeJudgement judgement = BridgeJudgement::kAtSeparation;
-  double neck_cap = 0.3;                   ///< x ≤ neck_cap · r_min
+  double neck_cap = 0.3;  ///< x ≤ neck_cap · r_min
 };
 
 /// Agglomerates made at the start by gluing chosen particles into rigid bodies.
@@ -141,25 +141,25 @@ struct AgglomerateParams {
 
 /// Time stepping (PHYSICS.md §1–§2).
 struct NumericsParams {
-  double dem_time_step = 5e-7;             ///< [s]
-  double cfd_time_step = 1e-4;             ///< [s]; a whole number of DEM steps
-  double duration = 1.0;                   ///< simulated time after settling [s]
-  double neighbor_skin = 1e-4;             ///< Verlet skin [m]
+  double dem_time_step = 5e-7;  ///< [s]
+  double cfd_time_step = 1e-4;  ///< [s]; a whole number of DEM steps
+  double duration = 1.0;        ///< simulated time after settling [s]
+  double neighbor_skin = 1e-4;  ///< Verlet skin [m]
 };
 
 /// Settling under gravity before the hot gas is switched on (gas, heat, cohesion off).
 struct SettlingParams {
   bool enabled = true;
-  double duration = 1.0;                   ///< [s]
+  double duration = 1.0;  ///< [s]
 };
 
 /// What is written and how often.
 struct OutputParams {
-  double stats_interval = 0.01;            ///< [s] between stats frames
-  double snapshot_interval = 0.1;          ///< [s] between particle snapshots; 0: none
-  double checkpoint_interval = 0.1;        ///< [s] between checkpoints; 0: only at the end
-  int agglomerate_size_bins = 20;          ///< size histogram: 1 … N−1 and ≥ N
-  int log_bins = 40;                       ///< bins of the log-spaced distributions
+  double stats_interval = 0.01;      ///< [s] between stats frames
+  double snapshot_interval = 0.1;    ///< [s] between particle snapshots; 0: none
+  double checkpoint_interval = 0.1;  ///< [s] between checkpoints; 0: only at the end
+  int agglomerate_size_bins = 20;    ///< size histogram: 1 … N−1 and ≥ N
+  int log_bins = 40;                 ///< bins of the log-spaced distributions
 };
 
 /// Everything one case needs.

@@ -42,7 +42,10 @@ Status read_fields(const Hdf5File& file, const std::string& group, Store& store)
     const std::string path = group + "/" + std::string(name);
     if constexpr (std::is_same_v<Element, Eigen::Vector4d>) {
       auto data = file.read<double>(path);
-      if (!data.ok()) { status = data.error(); return; }
+      if (!data.ok()) {
+        status = data.error();
+        return;
+      }
       if (data->size() != span.size() * 4) {
         status = Error{path + ": expected " + std::to_string(span.size() * 4) + " values, got " +
                        std::to_string(data->size())};
@@ -53,7 +56,10 @@ Status read_fields(const Hdf5File& file, const std::string& group, Store& store)
                                   (*data)[4 * k + 3]);
     } else {
       auto data = file.read<Element>(path);
-      if (!data.ok()) { status = data.error(); return; }
+      if (!data.ok()) {
+        status = data.error();
+        return;
+      }
       if (data->size() != span.size()) {
         status = Error{path + ": expected " + std::to_string(span.size()) + " values, got " +
                        std::to_string(data->size())};
@@ -104,12 +110,12 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
   }
   std::error_code ec;
   std::filesystem::rename(partial, path, ec);
-  if (ec) return Error{"cannot move checkpoint into place at " + path.string() + ": " + ec.message()};
+  if (ec)
+    return Error{"cannot move checkpoint into place at " + path.string() + ": " + ec.message()};
   return {};
 }
 
-Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path,
-                                       SimulationState& state) {
+Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, SimulationState& state) {
   auto file = Hdf5File::open(path);
   if (!file.ok()) return file.error();
   const Hdf5File& f = *file;
@@ -121,12 +127,11 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path,
   auto frames = f.read_attribute<std::int64_t>("/", "frames_written");
   auto snapshots = f.read_attribute<std::int64_t>("/", "snapshots_written");
   auto merge_loss = f.read_attribute<double>("/", "merge_energy_loss");
-  for (const Error* e : {case_json.ok() ? nullptr : &case_json.error(),
-                         threads.ok() ? nullptr : &threads.error(),
-                         step.ok() ? nullptr : &step.error(), time.ok() ? nullptr : &time.error(),
-                         frames.ok() ? nullptr : &frames.error(),
-                         snapshots.ok() ? nullptr : &snapshots.error(),
-                         merge_loss.ok() ? nullptr : &merge_loss.error()})
+  for (const Error* e :
+       {case_json.ok() ? nullptr : &case_json.error(), threads.ok() ? nullptr : &threads.error(),
+        step.ok() ? nullptr : &step.error(), time.ok() ? nullptr : &time.error(),
+        frames.ok() ? nullptr : &frames.error(), snapshots.ok() ? nullptr : &snapshots.error(),
+        merge_loss.ok() ? nullptr : &merge_loss.error()})
     if (e) return *e;
   info.case_json = *case_json;
   info.threads = static_cast<int>(*threads);
@@ -145,9 +150,9 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path,
   state.particles.resize(*n);
   state.bodies.resize(*n_bodies, *n_members);
   state.pairs.reset(*n_pairs);
-  for (const Status& s : {read_fields(f, "/particles", state.particles),
-                          read_fields(f, "/bodies", state.bodies),
-                          read_fields(f, "/pairs", state.pairs)})
+  for (const Status& s :
+       {read_fields(f, "/particles", state.particles), read_fields(f, "/bodies", state.bodies),
+        read_fields(f, "/pairs", state.pairs)})
     if (!s.ok()) return s.error();
 
   auto offsets = f.read<std::int64_t>("/neighbors/offsets");
@@ -155,11 +160,10 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path,
   auto x_build = f.read<Vec3>("/neighbors/positions_at_build");
   auto wall_shear = f.read<Vec3>("/walls/shear");
   auto wall_touching = f.read<std::uint8_t>("/walls/touching");
-  for (const Error* e : {offsets.ok() ? nullptr : &offsets.error(),
-                         neighbors.ok() ? nullptr : &neighbors.error(),
-                         x_build.ok() ? nullptr : &x_build.error(),
-                         wall_shear.ok() ? nullptr : &wall_shear.error(),
-                         wall_touching.ok() ? nullptr : &wall_touching.error()})
+  for (const Error* e :
+       {offsets.ok() ? nullptr : &offsets.error(), neighbors.ok() ? nullptr : &neighbors.error(),
+        x_build.ok() ? nullptr : &x_build.error(), wall_shear.ok() ? nullptr : &wall_shear.error(),
+        wall_touching.ok() ? nullptr : &wall_touching.error()})
     if (e) return *e;
   state.neighbors.offsets() = std::move(*offsets);
   state.neighbors.neighbors() = std::move(*neighbors);

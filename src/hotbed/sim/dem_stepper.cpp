@@ -9,7 +9,6 @@
 #include "hotbed/contact/sphere_contact.h"
 #include "hotbed/neighbor/spatial_order.h"
 
-
 namespace hotbed::sim {
 
 namespace {
@@ -247,16 +246,16 @@ void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) c
     Vec3& shear = s.wall_shear[slot];
     switch (wall.axis) {
       case 0:
-        contact::plane_contact<0>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear,
-                                  f, tq);
+        contact::plane_contact<0>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear, f,
+                                  tq);
         break;
       case 1:
-        contact::plane_contact<1>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear,
-                                  f, tq);
+        contact::plane_contact<1>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear, f,
+                                  tq);
         break;
       default:
-        contact::plane_contact<2>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear,
-                                  f, tq);
+        contact::plane_contact<2>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear, f,
+                                  tq);
         break;
     }
     s.wall_touching[slot] = 1;

@@ -87,7 +87,9 @@ class Runner {
   Status write_snapshot();
   Status checkpoint();
   Status finish(RunStatus status);
-  int phase() const { return state_.step <= schedule_.settle_steps && schedule_.settle_steps ? 0 : 1; }
+  int phase() const {
+    return state_.step <= schedule_.settle_steps && schedule_.settle_steps ? 0 : 1;
+  }
 
   const params::CaseParams& p_;
   const RunOptions& options_;
@@ -136,18 +138,16 @@ Status Runner::start_from_checkpoint() {
 }
 
 Status Runner::emit_frame() {
-  stats::FrameStats f = stats::compute_frame_stats(state_.particles, state_.pairs,
-                                                   state_.wall_touching,
-                                                   p_.output.agglomerate_size_bins);
+  stats::FrameStats f = stats::compute_frame_stats(
+      state_.particles, state_.pairs, state_.wall_touching, p_.output.agglomerate_size_bins);
   f.time = state_.time;
   f.step = state_.step;
   f.phase = phase();
-  if (Status s = results_->append_timeseries(timeseries_row(f, state_.merge_energy_loss));
-      !s.ok())
+  if (Status s = results_->append_timeseries(timeseries_row(f, state_.merge_energy_loss)); !s.ok())
     return s;
   const auto edges = stats::agglomerate_size_edges(p_.output.agglomerate_size_bins);
-  if (Status s = results_->append_distribution("agglomerate_size", edges,
-                                               f.agglomerate_size_counts);
+  if (Status s =
+          results_->append_distribution("agglomerate_size", edges, f.agglomerate_size_counts);
       !s.ok())
     return s;
   ++state_.frames_written;
@@ -243,7 +243,8 @@ Result<RunSummary> run(const params::CaseParams& p, const RunOptions& options, O
                        std::stop_token stop) {
   const params::ValidationReport report = params::validate(p);
   if (!report.errors.empty()) return Error{"the case is not valid", report.errors};
-  for (const FieldError& w : report.warnings) observer.on_log("warning: " + w.field + ": " + w.message);
+  for (const FieldError& w : report.warnings)
+    observer.on_log("warning: " + w.field + ": " + w.message);
   const int threads = resolve_threads(options.threads);
 #ifdef _OPENMP
   omp_set_num_threads(threads);

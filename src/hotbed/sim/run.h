@@ -15,10 +15,10 @@
 namespace hotbed::sim {
 
 struct RunOptions {
-  std::filesystem::path output_dir;        ///< results.h5, results.xmf, checkpoint.h5 go here
-  int threads = 0;                         ///< 0: every core
-  std::filesystem::path restart_from;      ///< a checkpoint.h5 to continue from; empty: fresh
-  std::string case_json;                   ///< the case as given, stored in the results
+  std::filesystem::path output_dir;    ///< results.h5, results.xmf, checkpoint.h5 go here
+  int threads = 0;                     ///< 0: every core
+  std::filesystem::path restart_from;  ///< a checkpoint.h5 to continue from; empty: fresh
+  std::string case_json;               ///< the case as given, stored in the results
 };
 
 /// Where a run stands, reported after every stats frame.
@@ -43,10 +43,10 @@ enum class RunStatus { kCompleted, kStopped };
 
 struct RunSummary {
   RunStatus status = RunStatus::kCompleted;
-  std::int64_t steps = 0;                  ///< DEM steps at the end
-  double time = 0.0;                       ///< simulated time at the end [s]
+  std::int64_t steps = 0;  ///< DEM steps at the end
+  double time = 0.0;       ///< simulated time at the end [s]
   double wall_seconds = 0.0;
-  std::int64_t particle_steps = 0;         ///< particles × steps done by this call
+  std::int64_t particle_steps = 0;  ///< particles × steps done by this call
 };
 
 /// Runs a validated case to its end, or until `stop` is requested (then it checkpoints and

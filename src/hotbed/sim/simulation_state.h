@@ -18,14 +18,14 @@ struct SimulationState {
   particles::ParticleStore particles;
   bodies::BodyStore bodies;
   neighbor::VerletList neighbors;
-  contact::PairHistory pairs;                ///< aligned with neighbors' entries
-  std::vector<Vec3> wall_shear;              ///< δt per sphere and wall slot [m], 5 per sphere
-  std::vector<std::uint8_t> wall_touching;   ///< 1 while the sphere touches that wall
-  std::int64_t step = 0;                     ///< DEM steps done
-  double time = 0.0;                         ///< simulated time [s] = step · Δt
-  std::int64_t frames_written = 0;           ///< stats frames in results.h5
-  std::int64_t snapshots_written = 0;        ///< snapshots in results.h5
-  double merge_energy_loss = 0.0;            ///< kinetic energy lost in merges so far [J]
+  contact::PairHistory pairs;               ///< aligned with neighbors' entries
+  std::vector<Vec3> wall_shear;             ///< δt per sphere and wall slot [m], 5 per sphere
+  std::vector<std::uint8_t> wall_touching;  ///< 1 while the sphere touches that wall
+  std::int64_t step = 0;                    ///< DEM steps done
+  double time = 0.0;                        ///< simulated time [s] = step · Δt
+  std::int64_t frames_written = 0;          ///< stats frames in results.h5
+  std::int64_t snapshots_written = 0;       ///< snapshots in results.h5
+  double merge_energy_loss = 0.0;           ///< kinetic energy lost in merges so far [J]
 
   explicit SimulationState(const Vec3& lo, const Vec3& hi, double skin) : neighbors(lo, hi, skin) {}
 

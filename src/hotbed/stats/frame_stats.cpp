@@ -12,8 +12,7 @@ std::vector<double> agglomerate_size_edges(int bins) {
   return edges;
 }
 
-FrameStats compute_frame_stats(const particles::ParticleStore& p,
-                               const contact::PairHistory& pairs,
+FrameStats compute_frame_stats(const particles::ParticleStore& p, const contact::PairHistory& pairs,
                                const std::vector<std::uint8_t>& wall_touching, int size_bins) {
   FrameStats f;
   const std::size_t n = p.size();
@@ -36,8 +35,10 @@ FrameStats compute_frame_stats(const particles::ParticleStore& p,
   std::vector<std::int64_t> members(body_count, 0);
   std::int64_t free_spheres = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    if (p.body[i] >= 0) ++members[p.body[i]];
-    else ++free_spheres;
+    if (p.body[i] >= 0)
+      ++members[p.body[i]];
+    else
+      ++free_spheres;
   }
   const int bins = std::max(size_bins, 1);
   f.agglomerate_size_counts.assign(bins, 0);

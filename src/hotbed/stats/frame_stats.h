@@ -16,17 +16,17 @@
 namespace hotbed::stats {
 
 struct FrameStats {
-  double time = 0.0;                         ///< [s]
+  double time = 0.0;  ///< [s]
   std::int64_t step = 0;
-  int phase = 0;                             ///< 0 settling, 1 main run
+  int phase = 0;  ///< 0 settling, 1 main run
   std::int64_t contacts = 0;
   std::int64_t wall_contacts = 0;
-  double kinetic_energy = 0.0;               ///< [J]
+  double kinetic_energy = 0.0;  ///< [J]
   std::int64_t agglomerate_count = 0;
   std::int64_t particles_in_agglomerates = 0;
-  std::int64_t largest_agglomerate = 0;      ///< spheres in the largest body (1 if none)
-  double mean_particle_temperature = 0.0;    ///< [K]
-  double max_particle_temperature = 0.0;     ///< [K]
+  std::int64_t largest_agglomerate = 0;               ///< spheres in the largest body (1 if none)
+  double mean_particle_temperature = 0.0;             ///< [K]
+  double max_particle_temperature = 0.0;              ///< [K]
   std::vector<std::int64_t> agglomerate_size_counts;  ///< bins 1, 2, …, N−1, ≥ N spheres
 };
 
@@ -34,8 +34,7 @@ struct FrameStats {
 std::vector<double> agglomerate_size_edges(int bins);
 
 /// Computes a frame from the current state.
-FrameStats compute_frame_stats(const particles::ParticleStore& p,
-                               const contact::PairHistory& pairs,
+FrameStats compute_frame_stats(const particles::ParticleStore& p, const contact::PairHistory& pairs,
                                const std::vector<std::uint8_t>& wall_touching, int size_bins);
 
 }  // namespace hotbed::stats
