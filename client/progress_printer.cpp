@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "json_text.h"
+
 namespace hotbed::cli {
 
 std::string format_duration(double seconds) {
@@ -26,8 +28,6 @@ ProgressPrinter::ProgressPrinter(bool json, std::FILE* out)
 void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& p) {
   const double done = p.total_steps > 0 ? static_cast<double>(p.step) / p.total_steps : 1.0;
   const double remaining_steps = static_cast<double>(p.total_steps - p.step);
-  const double steps_per_second =
-      p.wall_seconds > 0 && p.step > 0 ? p.particle_steps_per_second : 0.0;
   if (json_) {
     std::fprintf(out_,
                  "{\"event\":\"frame\",\"time_s\":%.6g,\"step\":%lld,\"total_steps\":%lld,"
@@ -47,8 +47,8 @@ void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& 
   }
   // ETA from the measured rate of this run: steps still to do at the steps per second so far.
   double eta = 0.0;
-  if (p.step > 0 && p.wall_seconds > 0 && steps_per_second > 0)
-    eta = remaining_steps * p.wall_seconds / static_cast<double>(p.step);
+  if (p.steps_this_run > 0 && p.wall_seconds > 0)
+    eta = remaining_steps * p.wall_seconds / static_cast<double>(p.steps_this_run);
   constexpr int kBarWidth = 24;
   const int filled = static_cast<int>(std::lround(done * kBarWidth));
   std::string bar(filled, '#');
@@ -73,16 +73,7 @@ void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& 
 void ProgressPrinter::on_log(const std::string& line) {
   close();
   if (json_) {
-    std::string escaped;
-    for (char c : line) {
-      if (c == '"' || c == '\\') escaped += '\\';
-      if (c == '\n') {
-        escaped += "\\n";
-        continue;
-      }
-      escaped += c;
-    }
-    std::fprintf(out_, "{\"event\":\"log\",\"line\":\"%s\"}\n", escaped.c_str());
+    std::fprintf(out_, "{\"event\":\"log\",\"line\":%s}\n", json_string(line).c_str());
   } else {
     std::fprintf(stderr, "%s\n", line.c_str());
   }

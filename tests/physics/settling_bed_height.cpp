@@ -3,8 +3,8 @@
 // The bed height is taken as twice the mean height of the sphere centres — exact for a
 // uniformly packed column and insensitive to the few spheres still bouncing on top.
 // Time step 2e-6 s (the top of the accurate range of PHYSICS.md §2, 19 steps per 0.8 mm
-// collision) and insertion in the lower half (28 % solids) keep this test short; the slow
-// suite settles the whole bed at the paper's 5e-7 s.
+// collision) and insertion in the lower half (28 % solids) keep this test short (0.3 s of
+// settling); the slow suite settles the whole bed at the paper's 5e-7 s.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -16,6 +16,9 @@ TEST(Settling, ReferenceBedPacksToSixCentimetres) {
   std::printf("bed height %.4f m, top sphere %.4f m, KE %.3e J, contacts/sphere %.2f\n", bed.height,
               bed.top, bed.kinetic_energy, bed.contacts_per_sphere);
   EXPECT_NEAR(bed.height, 0.06, 0.006);
+  // LAMMPS settled the same bed with the same contact law to 0.0646 m (shared/bench/packed.data,
+  // twice its mean centre height); the two codes must agree within 3 %.
+  EXPECT_NEAR(bed.height, 0.0646, 0.03 * 0.0646);
   EXPECT_LT(bed.top, 0.08) << "every sphere has come to the bed";
   EXPECT_GT(bed.contacts_per_sphere, 2.0) << "a packed bed has two or more contacts a sphere";
   EXPECT_TRUE(bed.inside);

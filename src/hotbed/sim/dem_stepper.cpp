@@ -48,7 +48,14 @@ void DemStepper::prepare(SimulationState& s) {
   sort_spatially(s);
   s.neighbors.build(s.particles.position, s.particles.radius);
   s.pairs.reset(static_cast<std::size_t>(s.neighbors.entries()));
+  // The forces of the initial positions start the first half kick; evaluating them must not
+  // advance the contact history (the tangential displacement and the contact time).
+  const std::vector<Vec3> pair_shear = s.pairs.shear, wall_shear = s.wall_shear;
+  const std::vector<double> contact_time = s.pairs.contact_time;
   compute_forces(s);
+  s.pairs.shear = pair_shear;
+  s.pairs.contact_time = contact_time;
+  s.wall_shear = wall_shear;
 }
 
 void DemStepper::step(SimulationState& s) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "hotbed/bodies/multisphere_merge.h"
 #include "hotbed/core/timer.h"
@@ -47,6 +48,22 @@ struct Schedule {
   }
   static bool due(std::int64_t step, std::int64_t every) { return every > 0 && step % every == 0; }
 };
+
+// The gas phase, the energy equations and the solid bridges are not part of this build; a
+// case that switches them on is refused rather than silently run without them.
+std::vector<FieldError> unavailable_parts(const params::CaseParams& p) {
+  std::vector<FieldError> missing;
+  const auto refuse = [&](bool on, const char* field, const char* what) {
+    if (on)
+      missing.push_back({field, std::string(what) +
+                                    " is not available in this build of hotbed yet; got true, "
+                                    "set it to false"});
+  };
+  refuse(p.gas.enabled, "gas.enabled", "the gas phase");
+  refuse(p.energy.enabled, "energy.enabled", "heat transfer");
+  refuse(p.bridges.enabled, "bridges.enabled", "the solid-bridge model");
+  return missing;
+}
 
 io::TimeseriesRow timeseries_row(const stats::FrameStats& f, double merge_energy_loss) {
   io::TimeseriesRow row;
@@ -125,7 +142,8 @@ Status Runner::start_fresh() {
 Status Runner::start_from_checkpoint() {
   auto info = read_checkpoint(options_.restart_from, state_);
   if (!info.ok()) return info.error();
-  if (info->threads != threads_)
+  const std::size_t n = state_.particles.size();
+  if (DemStepper::threads_for(n, info->threads) != DemStepper::threads_for(n, threads_))
     observer_.on_log("checkpoint written with " + std::to_string(info->threads) +
                      " threads, continuing with " + std::to_string(threads_) +
                      ": results will differ in round-off from an uninterrupted run");
@@ -159,6 +177,7 @@ Status Runner::emit_frame() {
   progress.time = state_.time;
   progress.end_time = static_cast<double>(schedule_.total_steps) * stepper_.time_step();
   progress.wall_seconds = timer_.seconds();
+  progress.steps_this_run = state_.step - start_step_;
   if (progress.wall_seconds > 0.0)
     progress.particle_steps_per_second = static_cast<double>(state_.step - start_step_) *
                                          static_cast<double>(state_.particles.size()) /
@@ -243,6 +262,8 @@ Result<RunSummary> run(const params::CaseParams& p, const RunOptions& options, O
                        std::stop_token stop) {
   const params::ValidationReport report = params::validate(p);
   if (!report.errors.empty()) return Error{"the case is not valid", report.errors};
+  if (std::vector<FieldError> missing = unavailable_parts(p); !missing.empty())
+    return Error{"the case needs parts this build of hotbed does not have yet", missing};
   for (const FieldError& w : report.warnings)
     observer.on_log("warning: " + w.field + ": " + w.message);
   const int threads = resolve_threads(options.threads);

@@ -28,6 +28,7 @@ struct Progress {
   double time = 0.0;                       ///< [s]
   double end_time = 0.0;                   ///< [s]
   double wall_seconds = 0.0;               ///< since this run (or restart) began
+  std::int64_t steps_this_run = 0;         ///< steps done since this run (or restart) began
   double particle_steps_per_second = 0.0;  ///< measured throughput of this run
 };
 

@@ -1,0 +1,43 @@
+#pragma once
+// Minimal JSON text helpers for the CLI's --json output (one object per line).
+
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+namespace hotbed::cli {
+
+/// `text` as a JSON string literal, quotes included.
+inline std::string json_string(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+}  // namespace hotbed::cli
