@@ -1,6 +1,7 @@
 # One executable per test file; the folder is the CTest label (unit, physics, service, slow).
 # A file named <module>_<what>.cpp links only hotbed_<module> (so a module's tests build
-# without the rest); any other name links the whole engine.
+# without the rest); any other name links the whole engine. proto_<what>.cpp also links
+# hotbed_grpc; server_<what>.cpp links hotbed_server_core.
 find_package(GTest REQUIRED)
 foreach(tier unit physics service slow)
   file(GLOB tier_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/*.cpp)
@@ -11,8 +12,13 @@ foreach(tier unit physics service slow)
     add_executable(${target} ${source})
     if(TARGET hotbed_${module})
       target_link_libraries(${target} PRIVATE hotbed_${module})
+    elseif(module STREQUAL "server")  # server_*.cpp: the job store and queue, no engine
+      target_link_libraries(${target} PRIVATE hotbed_server_core)
     else()
       target_link_libraries(${target} PRIVATE hotbed_engine)
+    endif()
+    if(module STREQUAL "proto")  # proto_*.cpp check the service protos and their gRPC stubs
+      target_link_libraries(${target} PRIVATE hotbed_grpc)
     endif()
     target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
