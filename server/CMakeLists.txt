@@ -3,7 +3,8 @@
 find_package(SQLiteCpp REQUIRED)
 
 file(GLOB server_core_sources CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/queue/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/queue/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/stream/*.cpp)
 add_library(hotbed_server_core STATIC ${server_core_sources})
 # Headers are included as "server/store/job_store.h".
 target_include_directories(hotbed_server_core PUBLIC ${PROJECT_SOURCE_DIR})
