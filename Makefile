@@ -24,6 +24,8 @@ test-slow: build
 
 demo: build
 	@$(BUILD)/client/hotbed run cases/demo.json -o $(OUT) --threads $(JOBS)
+	@PYTHONPATH=client/python /usr/bin/python3 -m hotbed.plots $(OUT)/results.h5 \
+		-o $(OUT)/overview.png --title 'hotbed demo: 600 spheres settling'
 
 bench: build
 	@bench/dem_reference.sh --threads $(JOBS)

@@ -92,6 +92,16 @@ class RunCommand(unittest.TestCase):
             self.assertEqual(f["particles/position"].shape, (2, 3))
 
 
+    def test_overview_plot(self):
+        sys.path.insert(0, os.path.join(SOURCE, "client", "python"))
+        from hotbed import plots
+        png = os.path.join(self.out, "overview.png")
+        plots.plot_overview(os.path.join(self.out, "results.h5"), png)
+        with open(png, "rb") as f:
+            self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        self.assertGreater(os.path.getsize(png), 10000)
+
+
 class Errors(unittest.TestCase):
     def test_bad_case_names_every_field(self):
         with tempfile.TemporaryDirectory() as tmp:
