@@ -11,3 +11,22 @@ target_include_directories(hotbed_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 # SQLiteCpp's imported target brings SQLite::SQLite3, Threads and dl with it. Public so that
 # tests can inspect the database file directly.
 target_link_libraries(hotbed_server_core PUBLIC hotbed_core SQLiteCpp)
+
+# hotbed_server_worker: the worker pool that runs jobs with the engine (no gRPC).
+file(GLOB server_worker_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worker/*.cpp)
+add_library(hotbed_server_worker STATIC ${server_worker_sources})
+target_link_libraries(hotbed_server_worker PUBLIC hotbed_server_core hotbed_engine hotbed_proto)
+
+# hotbed_server_service: the gRPC layer (callback API) over the store and the hub; no workers.
+file(GLOB server_service_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/service/*.cpp)
+add_library(hotbed_server_service STATIC ${server_service_sources})
+target_link_libraries(hotbed_server_service PUBLIC hotbed_server_core hotbed_grpc hotbed_engine
+                      gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog CLI11::CLI11)
+
+# hotbed-server: the service, health checking, reflection and, where built, the worker pool.
+add_executable(hotbed-server ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+target_link_libraries(hotbed-server PRIVATE hotbed_server_service)
+if(TARGET hotbed_server_worker)
+  target_link_libraries(hotbed-server PRIVATE hotbed_server_worker)
+  target_compile_definitions(hotbed-server PRIVATE HOTBED_HAVE_WORKER_POOL=1)
+endif()

@@ -20,6 +20,15 @@ foreach(tier unit physics service slow)
     if(module STREQUAL "proto")  # proto_*.cpp check the service protos and their gRPC stubs
       target_link_libraries(${target} PRIVATE hotbed_grpc)
     endif()
+    if(stem MATCHES "^server_service")  # server_service*.cpp: the gRPC service in-process
+      target_link_libraries(${target} PRIVATE hotbed_server_service)
+    endif()
+    if(stem MATCHES "^server_service_with_workers")  # the service with real workers
+      target_link_libraries(${target} PRIVATE hotbed_server_worker)
+    endif()
+    if(stem MATCHES "^server_worker_")  # server_worker_*.cpp: the worker pool, with the engine
+      target_link_libraries(${target} PRIVATE hotbed_server_worker)
+    endif()
     target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(${target} PRIVATE

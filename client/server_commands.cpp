@@ -1,0 +1,446 @@
+#include "server_commands.h"
+
+#include <google/protobuf/util/json_util.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "hotbed/case/case_loader.h"
+#include "hotbed/case/json_reader.h"
+#include "hotbed/case/overrides.h"
+#include "progress_printer.h"
+#include "server/store/sha256.h"
+#include "server_connection.h"
+
+namespace hotbed::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using v1::JobState;
+
+std::string to_json(const google::protobuf::Message& m) {
+  std::string out;
+  google::protobuf::util::JsonPrintOptions o;
+  o.preserve_proto_field_names = true;
+  (void)google::protobuf::util::MessageToJsonString(m, &out, o);
+  return out;
+}
+
+std::string state_name(JobState s) {
+  const std::string full = v1::JobState_Name(s);
+  return full.rfind("JOB_STATE_", 0) == 0 ? full.substr(10) : full;
+}
+
+// A random request id, so that a retried submit returns the same job.
+std::string new_request_id() {
+  std::random_device device;
+  std::mt19937_64 bits((static_cast<std::uint64_t>(device()) << 32) ^ device());
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "cli-%016llx%016llx", static_cast<unsigned long long>(bits()),
+                static_cast<unsigned long long>(bits()));
+  return buf;
+}
+
+// The engine's statistics of a streamed frame, for the progress display.
+void show_frame(ProgressPrinter& printer, const v1::StatsFrame& s) {
+  stats::FrameStats f;
+  f.time = s.time_s();
+  f.step = s.step();
+  f.phase = s.phase() == v1::RUN_PHASE_SETTLING ? 0 : 1;
+  f.contacts = s.contacts();
+  f.wall_contacts = s.wall_contacts();
+  f.kinetic_energy = s.kinetic_energy_j();
+  f.agglomerate_count = s.agglomerate_count();
+  f.particles_in_agglomerates = s.particles_in_agglomerates();
+  f.largest_agglomerate = s.largest_agglomerate();
+  f.mean_particle_temperature = s.mean_particle_temperature_k();
+  f.max_particle_temperature = s.max_particle_temperature_k();
+  sim::Progress p;
+  p.step = s.progress().step();
+  p.total_steps = s.progress().total_steps();
+  p.time = s.progress().simulated_time_s();
+  p.end_time = s.progress().end_time_s();
+  p.wall_seconds = s.progress().wall_seconds();
+  p.steps_this_run = s.progress().step();
+  p.particle_steps_per_second = s.progress().particle_steps_per_s();
+  printer.on_frame(f, p);
+}
+
+// Streams a job's events until its terminal state; reconnects (from the last seq + 1) when
+// the server is briefly unavailable. Returns the exit code: 0 only for SUCCEEDED.
+int watch_job(const ServerOptions& options, const std::string& job_id, std::uint64_t from_seq) {
+  auto stub = connect(options);
+  ProgressPrinter printer(options.json, stdout);
+  std::uint64_t next = from_seq;
+  JobState final_state = v1::JOB_STATE_UNSPECIFIED;
+  for (int attempt = 0; attempt < 30; ++attempt) {
+    grpc::ClientContext context;
+    authorize(context, options);
+    v1::WatchJobRequest request;
+    request.set_job_id(job_id);
+    request.set_from_seq(next);
+    auto reader = stub->WatchJob(&context, request);
+    v1::JobEvent event;
+    while (reader->Read(&event)) {
+      if (event.has_heartbeat()) continue;
+      next = event.seq() + 1;
+      if (options.json && !event.has_stats_frame()) {
+        printer.close();
+        std::printf("%s\n", to_json(event).c_str());
+      }
+      if (event.has_stats_frame()) {
+        if (options.json)
+          std::printf("%s\n", to_json(event).c_str());
+        else
+          show_frame(printer, event.stats_frame());
+      } else if (event.has_state_change()) {
+        final_state = event.state_change().to_state();
+        if (!options.json) {
+          printer.close();
+          std::printf("%s: %s%s%s\n", job_id.c_str(), state_name(final_state).c_str(),
+                      event.state_change().message().empty() ? "" : ": ",
+                      event.state_change().message().c_str());
+        }
+      } else if (event.has_log_line() && !options.json) {
+        printer.on_log(event.log_line().text());
+      } else if (event.has_defluidization_alarm() && !options.json) {
+        printer.on_log("DEFLUIDIZATION ALARM: " + event.defluidization_alarm().message());
+      }
+      std::fflush(stdout);
+    }
+    const grpc::Status status = reader->Finish();
+    printer.close();
+    if (status.ok()) break;
+    if (status.error_code() != grpc::StatusCode::UNAVAILABLE)
+      return report_failure(status, options);
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  return final_state == v1::JOB_STATE_SUCCEEDED ? 0 : 1;
+}
+
+struct CaseArgs {
+  std::string case_file;
+  std::vector<std::string> overrides;
+};
+
+Result<v1::CaseSpec> load_with_overrides(const CaseArgs& args) {
+  auto spec = casefile::load_case(args.case_file);
+  if (!spec.ok()) return spec.error();
+  if (Status s = casefile::apply_overrides(*spec, args.overrides); !s.ok()) return s.error();
+  return spec;
+}
+
+int print_local_error(const Error& e, const ServerOptions& options) {
+  if (options.json)
+    std::printf("{\"event\":\"error\",\"message\":%s}\n",
+                casefile::json_quote(e.to_string()).c_str());
+  else
+    std::fprintf(stderr, "error: %s\n", e.to_string().c_str());
+  return 1;
+}
+
+// Downloads one artifact into dir, resuming a partial download, and checks its SHA-256.
+grpc::Status fetch_artifact(v1::SimulationService::Stub& stub, const ServerOptions& options,
+                            const std::string& job_id, const std::string& name, const fs::path& dir,
+                            std::string& sha256) {
+  const fs::path partial = dir / (name + ".partial");
+  std::int64_t offset = fs::exists(partial) ? static_cast<std::int64_t>(fs::file_size(partial)) : 0;
+  grpc::ClientContext context;
+  authorize(context, options);
+  v1::FetchArtifactRequest request;
+  request.set_job_id(job_id);
+  request.set_name(name);
+  request.set_offset(offset);
+  auto reader = stub.FetchArtifact(&context, request);
+  std::ofstream out(partial, std::ios::binary | std::ios::app);
+  v1::ArtifactChunk chunk;
+  while (reader->Read(&chunk)) {
+    out.write(chunk.data().data(), static_cast<std::streamsize>(chunk.data().size()));
+    sha256 = chunk.sha256();
+  }
+  out.close();
+  grpc::Status status = reader->Finish();
+  if (!status.ok()) return status;
+  std::ifstream in(partial, std::ios::binary);
+  server::Sha256 hash;
+  std::vector<char> buffer(1 << 20);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    hash.update(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
+  }
+  if (hash.hex() != sha256) {
+    fs::remove(partial);
+    return grpc::Status(grpc::StatusCode::DATA_LOSS, name + ": SHA-256 mismatch, download removed");
+  }
+  fs::rename(partial, dir / name);
+  return grpc::Status::OK;
+}
+
+}  // namespace
+
+void add_server_commands(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<ServerOptions>();
+  const auto add_common = [options](CLI::App* cmd) {
+    cmd->add_option("--server", options->address, "HOST:PORT of hotbed-server ($HOTBED_SERVER)");
+    cmd->add_option("--token", options->token, "Bearer token ($HOTBED_TOKEN)");
+    cmd->add_flag("--json", options->json, "One JSON object per line");
+  };
+
+  // submit
+  auto submit_case = std::make_shared<CaseArgs>();
+  auto submit_name = std::make_shared<std::string>();
+  auto submit_labels = std::make_shared<std::vector<std::string>>();
+  auto request_id = std::make_shared<std::string>();
+  auto submit_watch = std::make_shared<bool>(false);
+  CLI::App* submit = app.add_subcommand("submit", "Submit a case to the server");
+  submit->add_option("case", submit_case->case_file, "Case file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  submit->add_option("--set", submit_case->overrides, "Override a field: path=value");
+  submit->add_option("--name", *submit_name, "Job name (default: the case's name)");
+  submit->add_option("--label", *submit_labels, "Label key=value");
+  submit->add_option("--request-id", *request_id, "Idempotency key (default: random)");
+  submit->add_flag("--watch", *submit_watch, "Stream the job until it ends");
+  add_common(submit);
+  submit->callback([=, &exit_code] {
+    resolve(*options);
+    auto spec = load_with_overrides(*submit_case);
+    if (!spec.ok()) {
+      exit_code = print_local_error(spec.error(), *options);
+      return;
+    }
+    v1::SubmitJobRequest request;
+    request.set_request_id(request_id->empty() ? new_request_id() : *request_id);
+    request.set_name(*submit_name);
+    for (const auto& label : *submit_labels) {
+      const auto eq = label.find('=');
+      if (eq == std::string::npos) {
+        exit_code =
+            print_local_error(Error{"--label: expected key=value, got '" + label + "'"}, *options);
+        return;
+      }
+      (*request.mutable_labels())[label.substr(0, eq)] = label.substr(eq + 1);
+    }
+    *request.mutable_case_spec() = *spec;
+    auto stub = connect(*options);
+    grpc::ClientContext context;
+    authorize(context, *options);
+    v1::Job job;
+    const grpc::Status status = stub->SubmitJob(&context, request, &job);
+    if (!status.ok()) {
+      exit_code = report_failure(status, *options);
+      return;
+    }
+    if (options->json) {
+      job.clear_case_spec();
+      std::printf("%s\n", to_json(job).c_str());
+    } else {
+      std::printf("%s %s\n", job.id().c_str(), state_name(job.state()).c_str());
+    }
+    std::fflush(stdout);
+    exit_code = *submit_watch ? watch_job(*options, job.id(), 0) : 0;
+  });
+
+  // watch
+  auto watch_id = std::make_shared<std::string>();
+  auto from_seq = std::make_shared<std::uint64_t>(0);
+  CLI::App* watch = app.add_subcommand("watch", "Stream a job's statistics until it ends");
+  watch->add_option("job", *watch_id, "Job id")->required();
+  watch->add_option("--from-seq", *from_seq, "First event to receive (0: the whole history)");
+  add_common(watch);
+  watch->callback([=, &exit_code] {
+    resolve(*options);
+    exit_code = watch_job(*options, *watch_id, *from_seq);
+  });
+
+  // list
+  auto list_states = std::make_shared<std::vector<std::string>>();
+  auto list_labels = std::make_shared<std::vector<std::string>>();
+  CLI::App* list = app.add_subcommand("list", "List your jobs");
+  list->add_option("--state", *list_states, "Only jobs in this state (QUEUED, RUNNING, ...)");
+  list->add_option("--label", *list_labels, "Only jobs with this label key=value");
+  add_common(list);
+  list->callback([=, &exit_code] {
+    resolve(*options);
+    v1::ListJobsRequest request;
+    for (const auto& s : *list_states) {
+      JobState state;
+      if (!v1::JobState_Parse("JOB_STATE_" + s, &state)) {
+        exit_code = print_local_error(Error{"--state: unknown state '" + s + "'"}, *options);
+        return;
+      }
+      request.add_states(state);
+    }
+    for (const auto& label : *list_labels) {
+      const auto eq = label.find('=');
+      if (eq == std::string::npos) {
+        exit_code =
+            print_local_error(Error{"--label: expected key=value, got '" + label + "'"}, *options);
+        return;
+      }
+      (*request.mutable_label_selector())[label.substr(0, eq)] = label.substr(eq + 1);
+    }
+    auto stub = connect(*options);
+    do {
+      grpc::ClientContext context;
+      authorize(context, *options);
+      v1::ListJobsResponse page;
+      const grpc::Status status = stub->ListJobs(&context, request, &page);
+      if (!status.ok()) {
+        exit_code = report_failure(status, *options);
+        return;
+      }
+      for (const auto& job : page.jobs()) {
+        if (options->json) {
+          std::printf("%s\n", to_json(job).c_str());
+          continue;
+        }
+        const auto& p = job.progress();
+        const double done = p.total_steps() > 0 ? 100.0 * p.step() / p.total_steps() : 0.0;
+        std::printf("%-20s %-10s %5.1f%%  %s\n", job.id().c_str(), state_name(job.state()).c_str(),
+                    done, job.name().c_str());
+      }
+      request.set_page_token(page.next_page_token());
+    } while (!request.page_token().empty());
+    exit_code = 0;
+  });
+
+  // status
+  auto status_id = std::make_shared<std::string>();
+  CLI::App* status_cmd = app.add_subcommand("status", "Show one job");
+  status_cmd->add_option("job", *status_id, "Job id")->required();
+  add_common(status_cmd);
+  status_cmd->callback([=, &exit_code] {
+    resolve(*options);
+    auto stub = connect(*options);
+    grpc::ClientContext context;
+    authorize(context, *options);
+    v1::GetJobRequest request;
+    request.set_job_id(*status_id);
+    request.set_view(v1::JOB_VIEW_BASIC);
+    v1::Job job;
+    const grpc::Status status = stub->GetJob(&context, request, &job);
+    if (!status.ok()) {
+      exit_code = report_failure(status, *options);
+      return;
+    }
+    if (options->json) {
+      std::printf("%s\n", to_json(job).c_str());
+    } else {
+      const auto& p = job.progress();
+      std::printf("%s  %s  %s\n  step %lld of %lld, t = %.4g of %.4g s, %.3g particle-steps/s\n",
+                  job.id().c_str(), state_name(job.state()).c_str(), job.name().c_str(),
+                  static_cast<long long>(p.step()), static_cast<long long>(p.total_steps()),
+                  p.simulated_time_s(), p.end_time_s(), p.particle_steps_per_s());
+      if (!job.error_message().empty()) std::printf("  error: %s\n", job.error_message().c_str());
+    }
+    exit_code = 0;
+  });
+
+  // cancel
+  auto cancel_id = std::make_shared<std::string>();
+  CLI::App* cancel = app.add_subcommand("cancel", "Cancel a queued or running job");
+  cancel->add_option("job", *cancel_id, "Job id")->required();
+  add_common(cancel);
+  cancel->callback([=, &exit_code] {
+    resolve(*options);
+    auto stub = connect(*options);
+    grpc::ClientContext context;
+    authorize(context, *options);
+    v1::CancelJobRequest request;
+    request.set_job_id(*cancel_id);
+    v1::Job job;
+    const grpc::Status status = stub->CancelJob(&context, request, &job);
+    if (!status.ok()) {
+      exit_code = report_failure(status, *options);
+      return;
+    }
+    std::printf(options->json ? "{\"job_id\":\"%s\",\"state\":\"%s\"}\n" : "%s %s\n",
+                job.id().c_str(), state_name(job.state()).c_str());
+    exit_code = 0;
+  });
+
+  // fetch
+  auto fetch_id = std::make_shared<std::string>();
+  auto fetch_dir = std::make_shared<std::string>();
+  CLI::App* fetch = app.add_subcommand("fetch", "Download a job's results");
+  fetch->add_option("job", *fetch_id, "Job id")->required();
+  fetch->add_option("-o,--output", *fetch_dir, "Directory (default: the job id)");
+  add_common(fetch);
+  fetch->callback([=, &exit_code] {
+    resolve(*options);
+    const fs::path dir = fetch_dir->empty() ? fs::path(*fetch_id) : fs::path(*fetch_dir);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    auto stub = connect(*options);
+    exit_code = 0;
+    for (const char* name :
+         {"results.h5", "results.xmf", "checkpoint.h5", "case.json", "log.txt"}) {
+      std::string sha;
+      const grpc::Status status = fetch_artifact(*stub, *options, *fetch_id, name, dir, sha);
+      const bool required = std::string(name) == "results.h5";
+      if (status.ok()) {
+        std::printf(options->json ? "{\"artifact\":\"%s\",\"sha256\":\"%s\"}\n" : "%s  %s\n", name,
+                    sha.c_str());
+      } else if (required || status.error_code() != grpc::StatusCode::NOT_FOUND) {
+        exit_code = report_failure(status, *options);
+        if (required) return;
+      }
+    }
+  });
+
+  // validate
+  auto validate_case = std::make_shared<CaseArgs>();
+  CLI::App* validate = app.add_subcommand("validate", "Check a case on the server, with cost");
+  validate->add_option("case", validate_case->case_file, "Case file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  validate->add_option("--set", validate_case->overrides, "Override a field: path=value");
+  add_common(validate);
+  validate->callback([=, &exit_code] {
+    resolve(*options);
+    auto spec = load_with_overrides(*validate_case);
+    if (!spec.ok()) {
+      exit_code = print_local_error(spec.error(), *options);
+      return;
+    }
+    auto stub = connect(*options);
+    grpc::ClientContext context;
+    authorize(context, *options);
+    v1::ValidateCaseRequest request;
+    *request.mutable_case_spec() = *spec;
+    v1::ValidateCaseResponse response;
+    const grpc::Status status = stub->ValidateCase(&context, request, &response);
+    if (!status.ok()) {
+      exit_code = report_failure(status, *options);
+      return;
+    }
+    if (options->json) {
+      std::printf("%s\n", to_json(response).c_str());
+    } else {
+      for (const auto& v : response.violations())
+        std::printf("error: %s: %s\n", v.field().c_str(), v.description().c_str());
+      for (const auto& w : response.warnings())
+        std::printf("warning: %s: %s\n", w.field().c_str(), w.description().c_str());
+      const auto& e = response.estimate();
+      std::printf(
+          "%lld particles, %lld DEM steps, %.3g particle-steps, about %s at %.3g "
+          "particle-steps/s%s\n",
+          static_cast<long long>(e.particles()), static_cast<long long>(e.dem_steps()),
+          static_cast<double>(e.particle_steps()),
+          format_duration(e.wall_seconds_estimate()).c_str(), e.throughput_particle_steps_per_s(),
+          e.throughput_measured() ? " (measured)" : " (built-in figure)");
+    }
+    exit_code = response.violations().empty() ? 0 : 1;
+  });
+}
+
+}  // namespace hotbed::cli

@@ -1,0 +1,107 @@
+#include "server/service/auth.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace hotbed::server {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+}  // namespace
+
+Authenticator Authenticator::local() { return Authenticator{}; }
+
+Result<Authenticator> Authenticator::from_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return Error{"cannot read the tokens file " + file.string()};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_text(text.str(), file.string());
+}
+
+Result<Authenticator> Authenticator::from_text(std::string_view text, const std::string& source) {
+  Authenticator auth;
+  auth.requires_tokens_ = true;
+  std::vector<FieldError> errors;
+  int line_number = 0;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    std::string_view line = text.substr(0, end);
+    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+    ++line_number;
+    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
+      line = line.substr(0, hash);
+    }
+    line = trim(line);
+    if (line.empty()) continue;
+    const std::size_t gap = line.find_first_of(" \t");
+    const std::string field = source + ":" + std::to_string(line_number);
+    if (gap == std::string_view::npos) {
+      errors.push_back({field, "must be `token identity`, got one word"});
+      continue;
+    }
+    const std::string_view token = line.substr(0, gap);
+    const std::string_view identity = trim(line.substr(gap));
+    if (identity.find_first_of(" \t") != std::string_view::npos) {
+      errors.push_back({field, "must be `token identity`, got more than two words"});
+      continue;
+    }
+    if (!auth.identities_.emplace(std::string(token), std::string(identity)).second) {
+      errors.push_back({field, "repeats a token of an earlier line"});
+    }
+  }
+  if (!errors.empty()) return Error{"malformed tokens file " + source, std::move(errors)};
+  if (auth.identities_.empty()) return Error{"the tokens file " + source + " holds no token"};
+  return auth;
+}
+
+std::optional<std::string> Authenticator::identify(
+    std::optional<std::string_view> authorization) const {
+  if (!requires_tokens_) return std::string(kLocalIdentity);
+  if (!authorization) return std::nullopt;
+  constexpr std::string_view kBearer = "Bearer ";
+  std::string_view value = trim(*authorization);
+  if (value.size() <= kBearer.size() || value.substr(0, kBearer.size()) != kBearer) {
+    return std::nullopt;
+  }
+  value = trim(value.substr(kBearer.size()));
+  const auto it = identities_.find(value);
+  if (it == identities_.end()) return std::nullopt;
+  return it->second;
+}
+
+bool is_loopback_address(std::string_view address) {
+  if (address.starts_with("unix:") || address.starts_with("unix-abstract:")) return true;
+  if (address.starts_with("ipv4:")) address.remove_prefix(5);
+  if (address.starts_with("ipv6:")) address.remove_prefix(5);
+  std::string_view host = address;
+  if (host.starts_with("[")) {
+    const std::size_t close = host.find(']');
+    if (close == std::string_view::npos) return false;
+    host = host.substr(1, close - 1);
+    return host == "::1";
+  }
+  if (const std::size_t colon = host.rfind(':'); colon != std::string_view::npos) {
+    host = host.substr(0, colon);
+  }
+  if (host == "localhost") return true;
+  if (!host.starts_with("127.")) return false;
+  // 127.a.b.c with numeric parts only.
+  int dots = 0;
+  for (const char c : host) {
+    if (c == '.') {
+      ++dots;
+    } else if (c < '0' || c > '9') {
+      return false;
+    }
+  }
+  return dots == 3;
+}
+
+}  // namespace hotbed::server

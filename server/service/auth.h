@@ -1,0 +1,51 @@
+#pragma once
+// Who is calling (DESIGN.md §5, service.proto's file comment). A tokens file holds one
+// `token identity` pair per line (`#` starts a comment); a caller presents its token as the
+// `authorization: Bearer <token>` metadata entry. A loopback server without a tokens file
+// treats every caller as the one local identity.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "hotbed/core/error.h"
+
+namespace hotbed::server {
+
+/// The identity of every caller of a loopback server without tokens.
+inline constexpr std::string_view kLocalIdentity = "local";
+
+/// Maps bearer tokens to identities. Immutable once built, so safe to share between threads.
+class Authenticator {
+ public:
+  /// Every caller is kLocalIdentity (a loopback server without a tokens file).
+  static Authenticator local();
+
+  /// Reads a tokens file; every malformed line is one FieldError naming the line number.
+  static Result<Authenticator> from_file(const std::filesystem::path& file);
+
+  /// Parses tokens-file text (the format of from_file()); `source` names it in errors.
+  static Result<Authenticator> from_text(std::string_view text, const std::string& source);
+
+  /// Whether callers must present a known token.
+  bool requires_tokens() const { return requires_tokens_; }
+
+  /// The identity for an `authorization` metadata value (absent: nullopt): kLocalIdentity
+  /// without tokens; with tokens the token's identity, or nullopt when missing or unknown.
+  std::optional<std::string> identify(std::optional<std::string_view> authorization) const;
+
+  /// How many tokens are known.
+  std::size_t token_count() const { return identities_.size(); }
+
+ private:
+  bool requires_tokens_ = false;
+  std::map<std::string, std::string, std::less<>> identities_;  ///< token → identity
+};
+
+/// Whether a `HOST:PORT` listen address binds only the loopback interface: 127.0.0.0/8,
+/// localhost, [::1] (also with unix: schemes). "0.0.0.0", "[::]" and any other host are not.
+bool is_loopback_address(std::string_view listen_address);
+
+}  // namespace hotbed::server

@@ -1,0 +1,177 @@
+#include "server/service/case_check.h"
+
+#include <cmath>
+
+#include "hotbed/case/to_params.h"
+#include "hotbed/params/validate.h"
+#include "hotbed/particles/particle_file.h"
+
+namespace hotbed::server {
+namespace {
+
+constexpr std::string_view kPrefix = "case_spec.";
+
+std::vector<FieldError> prefixed(const std::vector<FieldError>& fields) {
+  std::vector<FieldError> out;
+  out.reserve(fields.size());
+  for (const auto& f : fields) out.push_back({std::string(kPrefix) + f.field, f.message});
+  return out;
+}
+
+std::string number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// A client's particle file must stay inside the server's case directory.
+std::optional<FieldError> check_file_path(const v1::CaseSpec& spec) {
+  if (!spec.particles().has_file()) return std::nullopt;
+  const std::filesystem::path path(spec.particles().file().path());
+  bool climbs = false;
+  for (const auto& part : path) climbs = climbs || part == "..";
+  if (path.is_absolute() || climbs) {
+    return FieldError{"case_spec.particles.file.path",
+                      "must be a path relative to the server's case directory without \"..\", "
+                      "got \"" +
+                          path.string() + "\""};
+  }
+  return std::nullopt;
+}
+
+std::int64_t steps(double time_s, double dt) {
+  return time_s > 0.0 && dt > 0.0 ? std::llround(time_s / dt) : 0;
+}
+
+}  // namespace
+
+std::optional<std::int64_t> count_particles(const params::CaseParams& p) {
+  switch (p.insertion.kind) {
+    case params::InsertionKind::kRandom: {
+      std::int64_t n = 0;
+      for (const auto& s : p.insertion.species) n += s.count;
+      return n;
+    }
+    case params::InsertionKind::kExplicit:
+      return static_cast<std::int64_t>(p.insertion.particles.size());
+    case params::InsertionKind::kFile: {
+      const auto file = particles::read_particle_file(p.insertion.file);
+      if (!file) return std::nullopt;
+      return static_cast<std::int64_t>(file->particles.size());
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<FieldError> missing_parts(const params::CaseParams& p) {
+  std::vector<FieldError> missing;
+  const auto refuse = [&](bool on, const char* field, const char* what) {
+    if (on) {
+      missing.push_back({std::string(kPrefix) + field,
+                         std::string(what) + " is not available on this server; got true, set "
+                                             "it to false"});
+    }
+  };
+  refuse(p.gas.enabled, "gas.enabled", "the gas phase");
+  refuse(p.energy.enabled, "energy.enabled", "heat transfer");
+  refuse(p.bridges.enabled, "bridges.enabled", "the solid-bridge model");
+  return missing;
+}
+
+std::vector<std::string> build_capabilities(bool tls, bool tokens) {
+  std::vector<std::string> caps = {"dem"};
+  if (tls) caps.emplace_back("tls");
+  if (tokens) caps.emplace_back("tokens");
+  return caps;
+}
+
+CaseCost estimate_cost(const params::CaseParams& p, std::int64_t particles,
+                       double measured_throughput) {
+  CaseCost c;
+  const double dt = p.numerics.dem_time_step;
+  const double settle = p.settling.enabled ? p.settling.duration : 0.0;
+  c.particles = particles;
+  c.cells = p.gas.enabled ? static_cast<std::int64_t>(p.gas.cells_x) * p.gas.cells_z : 0;
+  c.dem_steps = steps(settle, dt) + steps(p.numerics.duration, dt);
+  c.particle_steps = c.particles * c.dem_steps;
+  c.simulated_time_s = settle + p.numerics.duration;
+  c.memory_bytes = kBytesPerParticle * c.particles + 200 * c.cells + (16 << 20);
+  // results.h5: a snapshot of 13 doubles per sphere every snapshot interval, a ~1 KiB
+  // timeseries row per stats frame; checkpoint.h5: one state of ~30 doubles per sphere.
+  const double total = c.simulated_time_s;
+  const auto count = [&](double interval) {
+    return interval > 0.0 ? static_cast<std::int64_t>(std::floor(total / interval)) + 1 : 1;
+  };
+  c.output_bytes = count(p.output.snapshot_interval) * c.particles * 13 * 8 +
+                   count(p.output.stats_interval) * 1024 + c.particles * 30 * 8 + (64 << 10);
+  c.throughput_measured = measured_throughput > 0.0;
+  c.throughput_particle_steps_per_s =
+      c.throughput_measured ? measured_throughput : kBuiltInParticleStepsPerS;
+  c.wall_seconds_estimate =
+      static_cast<double>(c.particle_steps) / c.throughput_particle_steps_per_s;
+  return c;
+}
+
+CaseCheck check_case(const v1::CaseSpec& spec, const std::filesystem::path& base_dir,
+                     const CaseLimits& limits, double measured_throughput) {
+  CaseCheck out;
+  if (const auto bad_path = check_file_path(spec)) {
+    out.violations.push_back(*bad_path);
+    return out;
+  }
+  auto converted = casefile::to_params(spec, base_dir);
+  if (!converted) {
+    out.violations = prefixed(converted.error().fields);
+    if (out.violations.empty()) {
+      out.violations.push_back({"case_spec", converted.error().message});
+    }
+    return out;
+  }
+  out.params = std::move(*converted);
+  const params::ValidationReport report = params::validate(out.params);
+  out.warnings = prefixed(report.warnings);
+  if (!report.ok()) {
+    out.violations = prefixed(report.errors);
+    return out;
+  }
+  const auto particles = count_particles(out.params);
+  if (!particles) {
+    out.violations.push_back(
+        {"case_spec.particles.file.path", "cannot be read: \"" + out.params.insertion.file + "\""});
+    return out;
+  }
+  out.case_valid = true;
+  out.cost = estimate_cost(out.params, *particles, measured_throughput);
+  const CaseCost& c = *out.cost;
+
+  for (auto& f : missing_parts(out.params)) out.violations.push_back(std::move(f));
+  if (limits.max_particles > 0 && c.particles > limits.max_particles) {
+    out.violations.push_back({"case_spec.particles", std::to_string(c.particles) +
+                                                         " particles over the server limit "
+                                                         "of " +
+                                                         std::to_string(limits.max_particles) +
+                                                         " (max_particles)"});
+  }
+  if (limits.max_simulated_time_s > 0.0 && c.simulated_time_s > limits.max_simulated_time_s) {
+    out.violations.push_back({"case_spec.numerics.duration_s",
+                              number(c.simulated_time_s) +
+                                  " s of simulated time (settling plus duration) over the "
+                                  "server limit of " +
+                                  number(limits.max_simulated_time_s) +
+                                  " s (max_simulated_time_s)"});
+  }
+  if (limits.max_cells > 0 && c.cells > limits.max_cells) {
+    out.violations.push_back(
+        {"case_spec.gas.cells_x", std::to_string(c.cells) + " gas cells over the server limit of " +
+                                      std::to_string(limits.max_cells) + " (max_cells)"});
+  }
+  if (limits.max_output_bytes > 0 && c.output_bytes > limits.max_output_bytes) {
+    out.violations.push_back(
+        {"case_spec.output.snapshot_interval_s",
+         std::to_string(c.output_bytes) + " bytes of estimated output over the server limit of " +
+             std::to_string(limits.max_output_bytes) + " bytes (max_output_bytes)"});
+  }
+  return out;
+}
+
+}  // namespace hotbed::server

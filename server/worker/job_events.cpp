@@ -1,0 +1,105 @@
+#include "server/worker/job_events.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+
+namespace hotbed::server {
+
+namespace {
+
+// Sets `event`'s time stamp to now (UTC).
+void stamp_now(v1::JobEvent& event) {
+  const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(since_epoch);
+  const auto nanos = std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch - seconds);
+  event.mutable_time()->set_seconds(seconds.count());
+  event.mutable_time()->set_nanos(static_cast<std::int32_t>(nanos.count()));
+}
+
+}  // namespace
+
+v1::JobState to_proto_state(std::optional<JobState> state) {
+  if (!state) return v1::JOB_STATE_UNSPECIFIED;
+  switch (*state) {
+    case JobState::kQueued:
+      return v1::JOB_STATE_QUEUED;
+    case JobState::kRunning:
+      return v1::JOB_STATE_RUNNING;
+    case JobState::kSucceeded:
+      return v1::JOB_STATE_SUCCEEDED;
+    case JobState::kFailed:
+      return v1::JOB_STATE_FAILED;
+    case JobState::kCancelled:
+      return v1::JOB_STATE_CANCELLED;
+  }
+  return v1::JOB_STATE_UNSPECIFIED;
+}
+
+v1::JobProgress progress_message(const sim::Progress& progress, double earlier_wall_seconds) {
+  v1::JobProgress m;
+  m.set_step(progress.step);
+  m.set_total_steps(progress.total_steps);
+  m.set_simulated_time_s(progress.time);
+  m.set_end_time_s(progress.end_time);
+  m.set_particle_steps_per_s(progress.particle_steps_per_second);
+  m.set_wall_seconds(earlier_wall_seconds + progress.wall_seconds);
+  if (progress.steps_this_run > 0 && progress.wall_seconds > 0.0) {
+    const double steps_per_second =
+        static_cast<double>(progress.steps_this_run) / progress.wall_seconds;
+    const auto left =
+        static_cast<double>(std::max<std::int64_t>(0, progress.total_steps - progress.step));
+    m.set_remaining_wall_seconds_estimate(left / steps_per_second);
+  }
+  return m;
+}
+
+v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<double>& size_edges,
+                         const v1::JobProgress& progress) {
+  v1::JobEvent event;
+  stamp_now(event);
+  v1::StatsFrame* f = event.mutable_stats_frame();
+  f->set_time_s(frame.time);
+  f->set_step(frame.step);
+  f->set_phase(frame.phase == 0 ? v1::RUN_PHASE_SETTLING : v1::RUN_PHASE_MAIN);
+  f->set_agglomerate_count(frame.agglomerate_count);
+  f->set_particles_in_agglomerates(frame.particles_in_agglomerates);
+  f->set_largest_agglomerate(frame.largest_agglomerate);
+  f->set_mean_particle_temperature_k(frame.mean_particle_temperature);
+  f->set_max_particle_temperature_k(frame.max_particle_temperature);
+  f->set_contacts(frame.contacts);
+  f->set_wall_contacts(frame.wall_contacts);
+  f->set_kinetic_energy_j(frame.kinetic_energy);
+  v1::Histogram* sizes = f->mutable_agglomerate_size();
+  sizes->mutable_bin_edges()->Add(size_edges.begin(), size_edges.end());
+  sizes->mutable_counts()->Add(frame.agglomerate_size_counts.begin(),
+                               frame.agglomerate_size_counts.end());
+  *f->mutable_progress() = progress;
+  return event;
+}
+
+v1::JobEvent state_event(std::optional<JobState> from, JobState to, const std::string& message) {
+  v1::JobEvent event;
+  stamp_now(event);
+  v1::StateChange* change = event.mutable_state_change();
+  change->set_from_state(to_proto_state(from));
+  change->set_to_state(to_proto_state(to));
+  change->set_message(message);
+  return event;
+}
+
+v1::JobEvent log_event(v1::LogLevel level, std::string_view text) {
+  v1::JobEvent event;
+  stamp_now(event);
+  event.mutable_log_line()->set_level(level);
+  event.mutable_log_line()->set_text(std::string(text));
+  return event;
+}
+
+v1::LogLevel log_level_of(std::string_view line) {
+  if (line.starts_with("warning:")) return v1::LOG_LEVEL_WARNING;
+  if (line.starts_with("error:")) return v1::LOG_LEVEL_ERROR;
+  return v1::LOG_LEVEL_INFO;
+}
+
+}  // namespace hotbed::server

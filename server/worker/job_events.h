@@ -1,0 +1,48 @@
+#pragma once
+// The events a worker records for its job (DESIGN.md §5, WatchJob): each one a hotbed.v1.JobEvent,
+// serialized into the JobStore's numbered events under one of the kinds below. The seq inside a
+// stored payload is 0: the store numbers events as it appends them, and the service sets the
+// JobEvent's seq from the stored event when it sends it.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hotbed/sim/run.h"
+#include "hotbed/stats/frame_stats.h"
+#include "hotbed/v1/service.pb.h"
+#include "server/queue/job_state.h"
+
+namespace hotbed::server {
+
+/// JobEvent::kind of a stored StatsFrame, StateChange and LogLine.
+inline constexpr std::string_view kFrameEventKind = "frame";
+inline constexpr std::string_view kStateEventKind = "state";
+inline constexpr std::string_view kLogEventKind = "log";
+
+/// The proto spelling of a job state; nullopt → JOB_STATE_UNSPECIFIED.
+v1::JobState to_proto_state(std::optional<JobState> state);
+
+/// The JobProgress of a run: `progress` as sim::run reports it, plus `earlier_wall_seconds` [s]
+/// spent by the job's earlier runs (before a restart). The remaining wall time is estimated from
+/// this run's steps per wall-clock second (0 while unknown).
+v1::JobProgress progress_message(const sim::Progress& progress, double earlier_wall_seconds);
+
+/// One stats frame as a JobEvent: the fields FrameStats knows, the agglomerate-size histogram
+/// with `size_edges` (stats::agglomerate_size_edges), the progress. The optional gas and bridge
+/// fields stay unset. The time stamp is now.
+v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<double>& size_edges,
+                         const v1::JobProgress& progress);
+
+/// A state change as a JobEvent (`from` nullopt for a job's first event); time stamp now.
+v1::JobEvent state_event(std::optional<JobState> from, JobState to, const std::string& message);
+
+/// A log line as a JobEvent; time stamp now.
+v1::JobEvent log_event(v1::LogLevel level, std::string_view text);
+
+/// The level a line of the engine's log has: WARNING for "warning: …", ERROR for "error: …",
+/// INFO otherwise.
+v1::LogLevel log_level_of(std::string_view line);
+
+}  // namespace hotbed::server
