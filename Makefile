@@ -2,6 +2,7 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 OUT ?= out/demo
+MAKEFLAGS += --no-print-directory
 
 .PHONY: all deps configure build test test-slow format format-check demo bench clean
 
@@ -23,9 +24,7 @@ test-slow: build
 	@cd $(BUILD) && ctest -L slow --output-on-failure
 
 demo: build
-	@$(BUILD)/client/hotbed run cases/demo.json -o $(OUT) --threads $(JOBS)
-	@PYTHONPATH=client/python /usr/bin/python3 -m hotbed.plots $(OUT)/results.h5 \
-		-o $(OUT)/overview.png --title 'hotbed demo: 600 spheres settling'
+	@deploy/demo.sh $(BUILD) $(OUT)
 
 bench: build
 	@bench/dem_reference.sh --threads $(JOBS)

@@ -23,10 +23,7 @@ add_library(hotbed_server_service STATIC ${server_service_sources})
 target_link_libraries(hotbed_server_service PUBLIC hotbed_server_core hotbed_grpc hotbed_engine
                       gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog CLI11::CLI11)
 
-# hotbed-server: the service, health checking, reflection and, where built, the worker pool.
+# hotbed-server: the service, health checking, reflection and the worker pool.
 add_executable(hotbed-server ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(hotbed-server PRIVATE hotbed_server_service)
-if(TARGET hotbed_server_worker)
-  target_link_libraries(hotbed-server PRIVATE hotbed_server_worker)
-  target_compile_definitions(hotbed-server PRIVATE HOTBED_HAVE_WORKER_POOL=1)
-endif()
+target_link_libraries(hotbed-server PRIVATE hotbed_server_worker)

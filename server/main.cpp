@@ -20,10 +20,7 @@
 #include "server/service/simulation_service.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
-
-#ifdef HOTBED_HAVE_WORKER_POOL
 #include "server/worker/worker_pool.h"
-#endif
 
 namespace {
 
@@ -52,13 +49,10 @@ std::optional<std::string> read_file(const std::string& path) {
   return s.str();
 }
 
-/// What runs the jobs: the worker pool where this build has one, else nothing (the server then
-/// only accepts and stores jobs, for workers of another process).
+/// The worker pool that runs the jobs, started after requeue_running() and before the service.
 class Workers {
  public:
-  /// THE PLACE WHERE THE WORKER POOL STARTS: after requeue_running(), before the service.
   Workers(JobStore& store, StreamHub& hub, CancelRegistry& cancels, const Flags& flags) {
-#ifdef HOTBED_HAVE_WORKER_POOL
     WorkerOptions options;
     options.total_threads = flags.threads;
     options.max_concurrent = flags.max_concurrent;
@@ -66,39 +60,19 @@ class Workers {
     pool_->start();
     spdlog::info("event=workers_started workers={} threads_per_job={}", pool_->workers(),
                  pool_->threads_per_job());
-#else
-    (void)store, (void)hub, (void)cancels, (void)flags;
-    spdlog::warn("event=no_workers msg=\"this build has no worker pool; jobs stay QUEUED\"");
-#endif
   }
 
   /// Wakes idle workers (ServiceOptions::on_submit).
-  void notify() {
-#ifdef HOTBED_HAVE_WORKER_POOL
-    pool_->notify();
-#endif
-  }
+  void notify() { pool_->notify(); }
 
   /// Measured throughput [particle-steps/s] (ServiceOptions::throughput).
-  double throughput() const {
-#ifdef HOTBED_HAVE_WORKER_POOL
-    return pool_->particle_steps_per_second();
-#else
-    return 0.0;
-#endif
-  }
+  double throughput() const { return pool_->particle_steps_per_second(); }
 
   /// Stops the workers; running jobs checkpoint and stay RUNNING, to resume at the next start.
-  void stop() {
-#ifdef HOTBED_HAVE_WORKER_POOL
-    pool_->stop(true);
-#endif
-  }
+  void stop() { pool_->stop(true); }
 
  private:
-#ifdef HOTBED_HAVE_WORKER_POOL
   std::unique_ptr<WorkerPool> pool_;
-#endif
 };
 
 int serve(const Flags& flags) {

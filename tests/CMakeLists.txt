@@ -45,3 +45,9 @@ add_test(NAME unit.cli_hotbed_run
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hotbed_run.py
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR})
 set_tests_properties(unit.cli_hotbed_run PROPERTIES LABELS unit)
+
+# hotbed-server as a process, crashed and drained mid-run, with the CLI as client.
+add_test(NAME service.server_process
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/test_server_process.py
+                 $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR})
+set_tests_properties(service.server_process PROPERTIES LABELS service TIMEOUT 600)

@@ -214,7 +214,9 @@ Status Runner::checkpoint() {
 }
 
 Status Runner::finish(RunStatus status) {
-  if (last_frame_step_ != state_.step)
+  // A completed run ends on a frame; a stopped one adds none off the schedule, so that the
+  // run it resumes into writes exactly the frames of an uninterrupted run.
+  if (status == RunStatus::kCompleted && last_frame_step_ != state_.step)
     if (Status s = emit_frame(); !s.ok()) return s;
   if (Status s = checkpoint(); !s.ok()) return s;
   io::RunSummary summary;
