@@ -51,3 +51,7 @@ add_test(NAME service.server_process
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/test_server_process.py
                  $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR})
 set_tests_properties(service.server_process PROPERTIES LABELS service TIMEOUT 600)
+
+# The settling bed uses both cores for a minute; beside other tests its OpenMP barriers wait
+# for a descheduled thread at every step, so it runs alone.
+set_tests_properties(physics.settling_bed_height PROPERTIES RUN_SERIAL TRUE)
