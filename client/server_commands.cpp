@@ -2,11 +2,13 @@
 
 #include <google/protobuf/util/json_util.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <random>
 #include <string>
 #include <thread>
@@ -15,6 +17,7 @@
 #include "hotbed/case/case_loader.h"
 #include "hotbed/case/json_reader.h"
 #include "hotbed/case/overrides.h"
+#include "hotbed/case/to_params.h"
 #include "progress_printer.h"
 #include "server/store/sha256.h"
 #include "server_connection.h"
@@ -124,6 +127,62 @@ int watch_job(const ServerOptions& options, const std::string& job_id, std::uint
     std::this_thread::sleep_for(std::chrono::seconds(1));
   }
   return final_state == v1::JOB_STATE_SUCCEEDED ? 0 : 1;
+}
+
+// Follows a job's events without printing them and returns its terminal state.
+JobState final_state_of(const ServerOptions& options, const std::string& job_id) {
+  auto stub = connect(options);
+  std::uint64_t next = 0;
+  JobState state = v1::JOB_STATE_UNSPECIFIED;
+  for (int attempt = 0; attempt < 30; ++attempt) {
+    grpc::ClientContext context;
+    authorize(context, options);
+    v1::WatchJobRequest request;
+    request.set_job_id(job_id);
+    request.set_from_seq(next);
+    auto reader = stub->WatchJob(&context, request);
+    v1::JobEvent event;
+    while (reader->Read(&event)) {
+      if (event.has_heartbeat()) continue;
+      next = event.seq() + 1;
+      if (event.has_state_change()) state = event.state_change().to_state();
+    }
+    const grpc::Status status = reader->Finish();
+    if (status.ok() || status.error_code() != grpc::StatusCode::UNAVAILABLE) break;
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  return state;
+}
+
+// The combinations of a sweep: every --set path=v1,v2,… contributes one of its values.
+std::vector<std::vector<std::string>> sweep_combinations(const std::vector<std::string>& sets,
+                                                         std::string& error) {
+  std::vector<std::vector<std::string>> combos{{}};
+  for (const std::string& set : sets) {
+    const auto eq = set.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      error = "--set: expected path=v1,v2,..., got '" + set + "'";
+      return {};
+    }
+    const std::string path = set.substr(0, eq);
+    std::vector<std::string> values;
+    std::size_t start = eq + 1;
+    while (true) {
+      const auto comma = set.find(',', start);
+      values.push_back(set.substr(start, comma == std::string::npos ? comma : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    std::vector<std::vector<std::string>> next;
+    for (const auto& combo : combos)
+      for (const auto& v : values) {
+        auto extended = combo;
+        extended.push_back(path + "=" + v);
+        next.push_back(std::move(extended));
+      }
+    combos = std::move(next);
+  }
+  return combos;
 }
 
 struct CaseArgs {
@@ -395,6 +454,91 @@ void add_server_commands(CLI::App& app, int& exit_code) {
         if (required) return;
       }
     }
+  });
+
+  // sweep
+  auto sweep_case = std::make_shared<CaseArgs>();
+  auto sweep_watch = std::make_shared<bool>(false);
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "Submit one job per combination of --set path=v1,v2,... values");
+  sweep->add_option("case", sweep_case->case_file, "Case file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep->add_option("--set", sweep_case->overrides, "path=v1,v2,... (values without commas)")
+      ->required();
+  sweep->add_flag("--watch", *sweep_watch, "Wait for every job and report each final state");
+  add_common(sweep);
+  sweep->callback([=, &exit_code] {
+    resolve(*options);
+    std::string error;
+    const auto combos = sweep_combinations(sweep_case->overrides, error);
+    if (!error.empty()) {
+      exit_code = print_local_error(Error{error}, *options);
+      return;
+    }
+    // Every combination is checked before the first is submitted: a bad value submits nothing.
+    std::vector<v1::CaseSpec> specs;
+    const auto base_dir = fs::path(sweep_case->case_file).parent_path();
+    for (const auto& combo : combos) {
+      auto spec = load_with_overrides(CaseArgs{sweep_case->case_file, combo});
+      if (spec.ok())
+        if (auto params = casefile::to_params(*spec, base_dir); !params.ok()) spec = params.error();
+      if (!spec.ok()) {
+        exit_code = print_local_error(spec.error(), *options);
+        return;
+      }
+      specs.push_back(*spec);
+    }
+    const std::string sweep_id = "sweep-" + new_request_id().substr(4, 12);
+    auto stub = connect(*options);
+    std::vector<std::pair<std::string, std::string>> jobs;  // id, combination
+    for (std::size_t c = 0; c < combos.size(); ++c) {
+      const auto& combo = combos[c];
+      const v1::CaseSpec* spec = &specs[c];
+      v1::SubmitJobRequest request;
+      request.set_request_id(sweep_id + "-" + std::to_string(jobs.size()));
+      std::string description;
+      (*request.mutable_labels())["sweep"] = sweep_id;
+      for (const auto& set : combo) {
+        const auto eq = set.find('=');
+        (*request.mutable_labels())[set.substr(0, eq)] = set.substr(eq + 1);
+        description += (description.empty() ? "" : " ") + set;
+      }
+      *request.mutable_case_spec() = *spec;
+      grpc::ClientContext context;
+      authorize(context, *options);
+      v1::Job job;
+      const grpc::Status status = stub->SubmitJob(&context, request, &job);
+      if (!status.ok()) {
+        exit_code = report_failure(status, *options);
+        return;
+      }
+      jobs.emplace_back(job.id(), description);
+      std::printf(
+          options->json ? "{\"sweep\":\"%s\",\"job_id\":\"%s\",\"set\":%s}\n" : "%s %s %s\n",
+          sweep_id.c_str(), job.id().c_str(),
+          options->json ? casefile::json_quote(description).c_str() : description.c_str());
+    }
+    std::fflush(stdout);
+    exit_code = 0;
+    if (!*sweep_watch) return;
+    // One quiet watcher per job; each reports its job's end as it comes.
+    std::mutex print;
+    std::vector<std::thread> watchers;
+    std::atomic<bool> all_succeeded{true};
+    for (const auto& [id, description] : jobs)
+      watchers.emplace_back([&, id = id, description = description] {
+        const JobState state = final_state_of(*options, id);
+        if (state != v1::JOB_STATE_SUCCEEDED) all_succeeded = false;
+        std::lock_guard lock(print);
+        std::printf(
+            options->json ? "{\"job_id\":\"%s\",\"state\":\"%s\",\"set\":%s}\n" : "%s %s %s\n",
+            id.c_str(), state_name(state).c_str(),
+            options->json ? casefile::json_quote(description).c_str() : description.c_str());
+        std::fflush(stdout);
+      });
+    for (auto& w : watchers) w.join();
+    exit_code = all_succeeded ? 0 : 1;
   });
 
   // validate

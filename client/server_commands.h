@@ -1,6 +1,6 @@
 #pragma once
 // The CLI commands that talk to hotbed-server: submit, watch, list, status, cancel, fetch,
-// validate (DESIGN.md §6).
+// validate, sweep (DESIGN.md §6).
 
 #include <CLI/CLI.hpp>
 

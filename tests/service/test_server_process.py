@@ -108,6 +108,25 @@ class ServerProcess(unittest.TestCase):
     def test_sigterm_drains_and_the_job_resumes_identically(self):
         self.interrupted_run(signal.SIGTERM)
 
+    def test_sweep_submits_every_combination_and_waits(self):
+        two = os.path.join(SOURCE, "cases", "validation", "two_sphere_collision.json")
+        data = tempfile.mkdtemp(dir=self.tmp.name)
+        server = Server(data, free_port())
+        server.start()
+        try:
+            bad = server.cli("sweep", two, "--set", "contact.restitution=0.5,1.7")
+            self.assertEqual(bad.returncode, 1)
+            self.assertIn("contact.restitution", bad.stderr)
+            self.assertEqual(server.cli("list").stdout, "", "a bad value submits nothing")
+            r = server.cli("sweep", two, "--set", "contact.restitution=0.5,0.9",
+                           "--set", "contact.friction=0.1,0.3", "--watch")
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            self.assertEqual(r.stdout.count("SUCCEEDED"), 4)
+            listed = server.cli("list", "--label", "contact.restitution=0.9").stdout
+            self.assertEqual(len(listed.splitlines()), 2)
+        finally:
+            server.stop(signal.SIGTERM)
+
     def test_non_loopback_listener_needs_tokens(self):
         with tempfile.TemporaryDirectory() as data:
             r = subprocess.run([SERVER, "--listen", f"0.0.0.0:{free_port()}", "--data", data],
