@@ -55,3 +55,14 @@ set_tests_properties(service.server_process PROPERTIES LABELS service TIMEOUT 60
 # The settling bed uses both cores for a minute; beside other tests its OpenMP barriers wait
 # for a descheduled thread at every step, so it runs alone.
 set_tests_properties(physics.settling_bed_height PROPERTIES RUN_SERIAL TRUE)
+
+# The Python client package against a real server: the stubs come from the build tree
+# (hotbed_python_stubs, part of ALL), the package from the source tree.
+if(TARGET hotbed_python_stubs)
+  add_test(NAME service.python_client
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/test_python_client.py
+                   $<TARGET_FILE:hotbed-server> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(service.python_client PROPERTIES
+    LABELS service TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${HOTBED_PYTHON_DIR}")
+endif()

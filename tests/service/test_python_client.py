@@ -1,0 +1,207 @@
+#!/usr/bin/python3
+"""The Python client package (client/python/hotbed) against a real hotbed-server on a free
+loopback port: validate, submit, watch, fetch, idempotent submits, rich errors and sweeps.
+
+usage: test_python_client.py SERVER_BINARY SOURCE_DIR
+(with client/python and the generated stubs' folder on PYTHONPATH)
+"""
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import grpc
+import h5py
+
+from hotbed.client import Client, HotbedError, load_case, state_name
+from hotbed.pb import service_pb2
+from hotbed.sweep import all_succeeded, sweep, wait_all
+
+SERVER, SOURCE = sys.argv[1:3] if len(sys.argv) > 2 else ("build/server/hotbed-server", ".")
+TWO_SPHERES = os.path.join(SOURCE, "cases", "validation", "two_sphere_collision.json")
+# Half the collision run, to keep the sweep short.
+SHORT = {"numerics.duration_s": 0.0015}
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class PythonClient(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.address = f"127.0.0.1:{free_port()}"
+        cls.client = Client(cls.address)
+        cls.start_server()
+
+    @classmethod
+    def start_server(cls):
+        cls.server = subprocess.Popen(
+            [SERVER, "--listen", cls.address, "--data", os.path.join(cls.tmp.name, "data"),
+             "--threads", "2", "--max-concurrent", "2"],
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        deadline = time.time() + 30
+        while True:
+            try:
+                cls.info = cls.client.server_info()
+                break
+            except HotbedError as error:
+                if error.code != grpc.StatusCode.UNAVAILABLE or time.time() > deadline:
+                    cls.tearDownClass()
+                    raise
+                time.sleep(0.1)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.client.close()
+        cls.server.terminate()
+        cls.server.wait(timeout=60)
+        cls.tmp.cleanup()
+
+    def test_server_info(self):
+        self.assertTrue(self.info.version)
+        self.assertIn("dem", self.info.capabilities)
+
+    def test_round_trip_validate_submit_watch_fetch(self):
+        validation = self.client.validate(TWO_SPHERES)
+        self.assertEqual(list(validation.violations), [])
+        self.assertEqual(validation.estimate.particles, 2)
+        self.assertGreater(validation.estimate.dem_steps, 0)
+
+        job = self.client.submit(TWO_SPHERES, name="round trip", labels={"test": "round-trip"})
+        self.assertTrue(job.id.startswith("j-"))
+        self.assertEqual(job.name, "round trip")
+        self.assertEqual(dict(job.labels), {"test": "round-trip"})
+
+        events = list(self.client.watch(job.id))
+        seqs = [e.seq for e in events]
+        self.assertEqual(seqs, list(range(1, len(seqs) + 1)))
+        first = events[0].state_change
+        self.assertEqual(first.from_state, service_pb2.JOB_STATE_UNSPECIFIED)
+        self.assertEqual(first.to_state, service_pb2.JOB_STATE_QUEUED)
+        self.assertEqual(events[-1].state_change.to_state, service_pb2.JOB_STATE_SUCCEEDED,
+                         self.client.get(job.id).error_message)
+        self.assertTrue(any(e.WhichOneof("event") == "stats_frame" for e in events))
+
+        # A late watcher from the middle gets the rest of the history, nothing repeated.
+        middle = len(events) // 2
+        rest = [e.seq for e in self.client.watch(job.id, from_seq=middle)]
+        self.assertEqual(rest, seqs[middle - 1:])
+        self.assertEqual(self.client.wait(job.id), service_pb2.JOB_STATE_SUCCEEDED)
+
+        out = os.path.join(self.tmp.name, "round-trip")
+        fetched = self.client.fetch(job.id, out, names=("results.h5", "case.json"))
+        with h5py.File(fetched["results.h5"], "r") as f:
+            self.assertIn("timeseries", f)
+            self.assertGreater(len(f["timeseries/time"]), 0)
+            self.assertIn("kinetic_energy", f["timeseries"])
+            status = f.attrs["status"]
+            self.assertEqual(status.decode() if isinstance(status, bytes) else status,
+                             "SUCCEEDED")
+        self.assertFalse(os.path.exists(os.path.join(out, "results.h5.part")))
+        # A partial download resumes from its size and ends with the same, checked file.
+        with open(fetched["results.h5"], "rb") as f:
+            whole = f.read()
+        with open(os.path.join(out, "results.h5.part"), "wb") as f:
+            f.write(whole[: len(whole) // 3])
+        again = self.client.fetch(job.id, out, names=("results.h5",))
+        with open(again["results.h5"], "rb") as f:
+            self.assertEqual(f.read(), whole)
+
+        final = self.client.get(job.id)
+        self.assertEqual(state_name(final.state), "SUCCEEDED")
+        self.assertEqual(len(final.case_spec.particles.explicit_particles), 2)
+        self.assertAlmostEqual(final.case_spec.contact.restitution, 0.9)
+        listed = list(self.client.list(states=["SUCCEEDED"], labels={"test": "round-trip"}))
+        self.assertEqual([j.id for j in listed], [job.id])
+
+    def test_watch_resumes_across_a_server_restart(self):
+        job = self.client.submit(TWO_SPHERES, overrides={"numerics.duration_s": 0.03},
+                                 labels={"test": "restart"})
+        events = []
+        restarted = False
+        streams = []  # the requests of every WatchJob stream the client opens
+        watch_job = self.client._stub.WatchJob
+        self.client._stub.WatchJob = lambda request, **kw: (streams.append(request.from_seq)
+                                                            or watch_job(request, **kw))
+        self.addCleanup(setattr, self.client._stub, "WatchJob", watch_job)
+        for event in self.client.watch(job.id, heartbeats=True, timeout_s=120):
+            events.append(event)
+            if not restarted and event.WhichOneof("event") == "stats_frame":
+                # SIGTERM drains (checkpoint, then exit); the stream ends UNAVAILABLE and the
+                # watch opens it again from the last seq + 1 once the server is back.
+                self.server.send_signal(signal.SIGTERM)
+                self.server.wait(timeout=60)
+                self.start_server()
+                restarted = True
+        self.assertTrue(restarted)
+        seqs = [e.seq for e in events if e.WhichOneof("event") != "heartbeat"]
+        self.assertEqual(seqs, list(range(1, len(seqs) + 1)))
+        self.assertEqual(events[-1].state_change.to_state, service_pb2.JOB_STATE_SUCCEEDED,
+                         self.client.get(job.id).error_message)
+        self.assertGreaterEqual(len(streams), 2, "the stream was never lost")
+        self.assertEqual(streams[0], 0)
+        self.assertGreater(streams[-1], 1)
+
+    def test_same_request_id_gives_the_same_job(self):
+        first = self.client.submit(TWO_SPHERES, overrides=SHORT, request_id="idem-1")
+        second = self.client.submit(TWO_SPHERES, overrides=SHORT, request_id="idem-1")
+        self.assertEqual(first.id, second.id)
+        with self.assertRaises(HotbedError) as caught:
+            self.client.submit(TWO_SPHERES, overrides={**SHORT, "contact.friction": 0.2},
+                               request_id="idem-1")
+        self.assertEqual(caught.exception.code, grpc.StatusCode.ALREADY_EXISTS)
+        self.assertEqual(self.client.wait(first.id), service_pb2.JOB_STATE_SUCCEEDED)
+        self.client.delete(first.id)
+        with self.assertRaises(HotbedError) as caught:
+            self.client.get(first.id)
+        self.assertEqual(caught.exception.code, grpc.StatusCode.NOT_FOUND)
+
+    def test_invalid_case_names_the_field(self):
+        bad = {"contact.restitution": 1.7}
+        validation = self.client.validate(TWO_SPHERES, overrides=bad)
+        self.assertIn("case_spec.contact.restitution", [v.field for v in validation.violations])
+        with self.assertRaises(HotbedError) as caught:
+            self.client.submit(TWO_SPHERES, overrides=bad)
+        error = caught.exception
+        self.assertEqual(error.code, grpc.StatusCode.INVALID_ARGUMENT)
+        fields = [v.field for v in error.field_violations]
+        self.assertIn("case_spec.contact.restitution", fields, str(error))
+        self.assertIn("1.7", " ".join(v.description for v in error.field_violations))
+
+    def test_unknown_field_is_refused_locally(self):
+        with self.assertRaises(HotbedError) as caught:
+            load_case(TWO_SPHERES, overrides={"contact.no_such_field": 1})
+        self.assertEqual(caught.exception.code, grpc.StatusCode.INVALID_ARGUMENT)
+
+    def test_bad_job_id_is_invalid_argument(self):
+        with self.assertRaises(HotbedError) as caught:
+            self.client.get("not-a-job")
+        self.assertEqual(caught.exception.code, grpc.StatusCode.INVALID_ARGUMENT)
+        self.assertTrue(caught.exception.field_violations)
+
+    def test_sweep_over_restitution(self):
+        jobs = sweep(self.client, TWO_SPHERES, {"contact.restitution": [0.5, 0.9]},
+                     labels={"study": "e"}, overrides=SHORT)
+        self.assertEqual(len(jobs), 2)
+        sweep_id = jobs[0].labels["sweep"]
+        self.assertEqual([j.labels["contact.restitution"] for j in jobs], ["0.5", "0.9"])
+        self.assertTrue(all(j.labels["sweep"] == sweep_id and j.labels["study"] == "e"
+                            for j in jobs))
+        states = wait_all(self.client, jobs, timeout_s=60)
+        self.assertTrue(all_succeeded(states), {k: state_name(v) for k, v in states.items()})
+        listed = {j.id for j in self.client.list(labels={"sweep": sweep_id})}
+        self.assertEqual(listed, {j.id for j in jobs})
+        restitutions = sorted(self.client.get(j.id).case_spec.contact.restitution for j in jobs)
+        self.assertEqual(restitutions, [0.5, 0.9])
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0]], verbosity=2)
