@@ -36,3 +36,4 @@ else()
   message(STATUS "grpc_python_plugin not found: no Python stubs (apt-get install "
                  "protobuf-compiler-grpc), no service.python_client test")
 endif()
+install(TARGETS hotbed RUNTIME DESTINATION bin)

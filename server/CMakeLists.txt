@@ -27,3 +27,4 @@ target_link_libraries(hotbed_server_service PUBLIC hotbed_server_core hotbed_grp
 add_executable(hotbed-server ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(hotbed-server PRIVATE hotbed_server_service)
 target_link_libraries(hotbed-server PRIVATE hotbed_server_worker)
+install(TARGETS hotbed-server RUNTIME DESTINATION bin)
