@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hotbed builds and runs with; installs nothing already present.
 set -euo pipefail
-packages=(cmake g++ make clang-format git libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
+packages=(cmake g++ make clang-format git openssl libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
           libeigen3-dev libhdf5-dev libspdlog-dev libgtest-dev libcli11-dev libsqlitecpp-dev
           libbenchmark-dev python3-grpcio python3-protobuf python3-h5py python3-numpy
           python3-matplotlib)

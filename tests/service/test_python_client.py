@@ -203,5 +203,48 @@ class PythonClient(unittest.TestCase):
         self.assertEqual(restitutions, [0.5, 0.9])
 
 
+class TlsAndTokens(unittest.TestCase):
+    """A server with --tls-cert/--tls-key and --tokens: the token names the identity, a wrong
+    token is UNAUTHENTICATED, and a plaintext client cannot talk to it."""
+
+    def test_tls_with_tokens(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            cert, key = os.path.join(tmp, "cert.pem"), os.path.join(tmp, "key.pem")
+            subprocess.run(["openssl", "req", "-x509", "-newkey", "rsa:2048", "-nodes",
+                            "-keyout", key, "-out", cert, "-days", "2", "-subj", "/CN=localhost",
+                            "-addext", "subjectAltName=DNS:localhost,IP:127.0.0.1"],
+                           check=True, capture_output=True)
+            tokens = os.path.join(tmp, "tokens")
+            with open(tokens, "w") as f:
+                f.write("# token identity\nsecret-a alice\nsecret-b bob\n")
+            address = f"127.0.0.1:{free_port()}"
+            server = subprocess.Popen(
+                [SERVER, "--listen", address, "--data", os.path.join(tmp, "data"),
+                 "--tokens", tokens, "--tls-cert", cert, "--tls-key", key],
+                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            try:
+                with open(cert, "rb") as f:
+                    root = f.read()
+                # Wait for the port itself, so the client's first connection attempt succeeds.
+                host, port = address.split(":")
+                for _ in range(100):
+                    with socket.socket() as probe:
+                        if probe.connect_ex((host, int(port))) == 0:
+                            break
+                    time.sleep(0.1)
+                alice = Client(address, token="secret-a", tls=True, root_certificates=root,
+                               timeout_s=10)
+                self.assertEqual(alice.server_info().caller_identity, "alice")
+                with self.assertRaises(HotbedError) as wrong:
+                    Client(address, token="nope", tls=True, root_certificates=root,
+                           timeout_s=10).server_info()
+                self.assertEqual(wrong.exception.code, grpc.StatusCode.UNAUTHENTICATED)
+                with self.assertRaises(HotbedError):
+                    Client(address, token="secret-a", timeout_s=3).server_info()
+            finally:
+                server.terminate()
+                server.wait(timeout=60)
+
+
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0]], verbosity=2)
