@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -77,13 +78,15 @@ void show_frame(ProgressPrinter& printer, const v1::StatsFrame& s) {
   printer.on_frame(f, p);
 }
 
-// Streams a job's events until its terminal state; reconnects (from the last seq + 1) when
-// the server is briefly unavailable. Returns the exit code: 0 only for SUCCEEDED.
-int watch_job(const ServerOptions& options, const std::string& job_id, std::uint64_t from_seq) {
+// Streams a job's events (heartbeats left out) to `on_event` until the server ends the
+// stream after the terminal state; reconnects from the last seq + 1 while the server is
+// briefly unavailable.
+grpc::Status follow_events(const ServerOptions& options, const std::string& job_id,
+                           std::uint64_t from_seq,
+                           const std::function<void(const v1::JobEvent&)>& on_event) {
   auto stub = connect(options);
-  ProgressPrinter printer(options.json, stdout);
   std::uint64_t next = from_seq;
-  JobState final_state = v1::JOB_STATE_UNSPECIFIED;
+  grpc::Status status;
   for (int attempt = 0; attempt < 30; ++attempt) {
     grpc::ClientContext context;
     authorize(context, options);
@@ -95,62 +98,49 @@ int watch_job(const ServerOptions& options, const std::string& job_id, std::uint
     while (reader->Read(&event)) {
       if (event.has_heartbeat()) continue;
       next = event.seq() + 1;
-      if (options.json && !event.has_stats_frame()) {
-        printer.close();
-        std::printf("%s\n", to_json(event).c_str());
-      }
-      if (event.has_stats_frame()) {
-        if (options.json)
-          std::printf("%s\n", to_json(event).c_str());
-        else
-          show_frame(printer, event.stats_frame());
-      } else if (event.has_state_change()) {
-        final_state = event.state_change().to_state();
-        if (!options.json) {
-          printer.close();
-          std::printf("%s: %s%s%s\n", job_id.c_str(), state_name(final_state).c_str(),
-                      event.state_change().message().empty() ? "" : ": ",
-                      event.state_change().message().c_str());
-        }
-      } else if (event.has_log_line() && !options.json) {
-        printer.on_log(event.log_line().text());
-      } else if (event.has_defluidization_alarm() && !options.json) {
-        printer.on_log("DEFLUIDIZATION ALARM: " + event.defluidization_alarm().message());
-      }
-      std::fflush(stdout);
+      on_event(event);
     }
-    const grpc::Status status = reader->Finish();
-    printer.close();
-    if (status.ok()) break;
-    if (status.error_code() != grpc::StatusCode::UNAVAILABLE)
-      return report_failure(status, options);
+    status = reader->Finish();
+    if (status.error_code() != grpc::StatusCode::UNAVAILABLE) return status;
     std::this_thread::sleep_for(std::chrono::seconds(1));
   }
+  return status;
+}
+
+// Shows a job's events live until its terminal state. Returns the exit code: 0 only for
+// SUCCEEDED.
+int watch_job(const ServerOptions& options, const std::string& job_id, std::uint64_t from_seq) {
+  ProgressPrinter printer(options.json, stdout);
+  JobState final_state = v1::JOB_STATE_UNSPECIFIED;
+  const grpc::Status status = follow_events(options, job_id, from_seq, [&](const v1::JobEvent& e) {
+    if (e.has_state_change()) final_state = e.state_change().to_state();
+    if (options.json) {
+      std::printf("%s\n", to_json(e).c_str());
+    } else if (e.has_stats_frame()) {
+      show_frame(printer, e.stats_frame());
+    } else if (e.has_state_change()) {
+      printer.close();
+      std::printf("%s: %s%s%s\n", job_id.c_str(), state_name(final_state).c_str(),
+                  e.state_change().message().empty() ? "" : ": ",
+                  e.state_change().message().c_str());
+    } else if (e.has_log_line()) {
+      printer.on_log(e.log_line().text());
+    } else if (e.has_defluidization_alarm()) {
+      printer.on_log("DEFLUIDIZATION ALARM: " + e.defluidization_alarm().message());
+    }
+    std::fflush(stdout);
+  });
+  printer.close();
+  if (!status.ok()) return report_failure(status, options);
   return final_state == v1::JOB_STATE_SUCCEEDED ? 0 : 1;
 }
 
 // Follows a job's events without printing them and returns its terminal state.
 JobState final_state_of(const ServerOptions& options, const std::string& job_id) {
-  auto stub = connect(options);
-  std::uint64_t next = 0;
   JobState state = v1::JOB_STATE_UNSPECIFIED;
-  for (int attempt = 0; attempt < 30; ++attempt) {
-    grpc::ClientContext context;
-    authorize(context, options);
-    v1::WatchJobRequest request;
-    request.set_job_id(job_id);
-    request.set_from_seq(next);
-    auto reader = stub->WatchJob(&context, request);
-    v1::JobEvent event;
-    while (reader->Read(&event)) {
-      if (event.has_heartbeat()) continue;
-      next = event.seq() + 1;
-      if (event.has_state_change()) state = event.state_change().to_state();
-    }
-    const grpc::Status status = reader->Finish();
-    if (status.ok() || status.error_code() != grpc::StatusCode::UNAVAILABLE) break;
-    std::this_thread::sleep_for(std::chrono::seconds(1));
-  }
+  follow_events(options, job_id, 0, [&](const v1::JobEvent& e) {
+    if (e.has_state_change()) state = e.state_change().to_state();
+  });
   return state;
 }
 
