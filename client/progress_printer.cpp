@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hotbed/case/json_reader.h"
+#include "hotbed/core/json_quote.h"
 
 namespace hotbed::cli {
 
@@ -73,7 +73,7 @@ void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& 
 void ProgressPrinter::on_log(const std::string& line) {
   close();
   if (json_) {
-    std::fprintf(out_, "{\"event\":\"log\",\"line\":%s}\n", casefile::json_quote(line).c_str());
+    std::fprintf(out_, "{\"event\":\"log\",\"line\":%s}\n", hotbed::json_quote(line).c_str());
   } else {
     std::fprintf(stderr, "%s\n", line.c_str());
   }

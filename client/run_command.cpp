@@ -14,9 +14,9 @@
 
 #include "hotbed/case/case_json.h"
 #include "hotbed/case/case_loader.h"
-#include "hotbed/case/json_reader.h"
 #include "hotbed/case/overrides.h"
 #include "hotbed/case/to_params.h"
+#include "hotbed/core/json_quote.h"
 #include "hotbed/sim/run.h"
 #include "progress_printer.h"
 
@@ -72,11 +72,11 @@ void print_error(const Error& e, bool json) {
   std::string fields;
   for (const FieldError& f : e.fields) {
     if (!fields.empty()) fields += ",";
-    fields += "{\"field\":" + casefile::json_quote(f.field) +
-              ",\"message\":" + casefile::json_quote(f.message) + "}";
+    fields += "{\"field\":" + hotbed::json_quote(f.field) +
+              ",\"message\":" + hotbed::json_quote(f.message) + "}";
   }
   std::printf("{\"event\":\"error\",\"message\":%s,\"fields\":[%s]}\n",
-              casefile::json_quote(e.message).c_str(), fields.c_str());
+              hotbed::json_quote(e.message).c_str(), fields.c_str());
 }
 
 int run_case(const RunArgs& args) {
@@ -117,7 +117,7 @@ int run_case(const RunArgs& args) {
         "{\"event\":\"done\",\"state\":\"%s\",\"time_s\":%.6g,\"steps\":%lld,"
         "\"wall_seconds\":%.3f,\"particle_steps_per_s\":%.4g,\"output\":%s}\n",
         completed ? "SUCCEEDED" : "STOPPED", summary->time, static_cast<long long>(summary->steps),
-        summary->wall_seconds, rate, casefile::json_quote(args.output_dir).c_str());
+        summary->wall_seconds, rate, hotbed::json_quote(args.output_dir).c_str());
   } else {
     std::printf("%s at t = %.4f s after %lld steps, %.1f s wall (%.3g particle-steps/s)\n",
                 completed ? "finished" : "stopped (checkpoint written)", summary->time,

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "hotbed/case/case_loader.h"
-#include "hotbed/case/json_reader.h"
 #include "hotbed/case/overrides.h"
 #include "hotbed/case/to_params.h"
+#include "hotbed/core/json_quote.h"
 #include "progress_printer.h"
 #include "server/store/sha256.h"
 #include "server_connection.h"
@@ -175,6 +175,18 @@ std::vector<std::vector<std::string>> sweep_combinations(const std::vector<std::
   return combos;
 }
 
+// --label key=value options into a label map.
+Status add_labels(const std::vector<std::string>& labels,
+                  google::protobuf::Map<std::string, std::string>& into) {
+  for (const auto& label : labels) {
+    const auto eq = label.find('=');
+    if (eq == std::string::npos || eq == 0)
+      return Error{"--label: expected key=value, got '" + label + "'"};
+    into[label.substr(0, eq)] = label.substr(eq + 1);
+  }
+  return {};
+}
+
 struct CaseArgs {
   std::string case_file;
   std::vector<std::string> overrides;
@@ -190,7 +202,7 @@ Result<v1::CaseSpec> load_with_overrides(const CaseArgs& args) {
 int print_local_error(const Error& e, const ServerOptions& options) {
   if (options.json)
     std::printf("{\"event\":\"error\",\"message\":%s}\n",
-                casefile::json_quote(e.to_string()).c_str());
+                hotbed::json_quote(e.to_string()).c_str());
   else
     std::fprintf(stderr, "error: %s\n", e.to_string().c_str());
   return 1;
@@ -269,14 +281,9 @@ void add_server_commands(CLI::App& app, int& exit_code) {
     v1::SubmitJobRequest request;
     request.set_request_id(request_id->empty() ? new_request_id() : *request_id);
     request.set_name(*submit_name);
-    for (const auto& label : *submit_labels) {
-      const auto eq = label.find('=');
-      if (eq == std::string::npos) {
-        exit_code =
-            print_local_error(Error{"--label: expected key=value, got '" + label + "'"}, *options);
-        return;
-      }
-      (*request.mutable_labels())[label.substr(0, eq)] = label.substr(eq + 1);
+    if (Status s = add_labels(*submit_labels, *request.mutable_labels()); !s.ok()) {
+      exit_code = print_local_error(s.error(), *options);
+      return;
     }
     *request.mutable_case_spec() = *spec;
     auto stub = connect(*options);
@@ -328,14 +335,9 @@ void add_server_commands(CLI::App& app, int& exit_code) {
       }
       request.add_states(state);
     }
-    for (const auto& label : *list_labels) {
-      const auto eq = label.find('=');
-      if (eq == std::string::npos) {
-        exit_code =
-            print_local_error(Error{"--label: expected key=value, got '" + label + "'"}, *options);
-        return;
-      }
-      (*request.mutable_label_selector())[label.substr(0, eq)] = label.substr(eq + 1);
+    if (Status s = add_labels(*list_labels, *request.mutable_label_selector()); !s.ok()) {
+      exit_code = print_local_error(s.error(), *options);
+      return;
     }
     auto stub = connect(*options);
     do {
@@ -507,7 +509,7 @@ void add_server_commands(CLI::App& app, int& exit_code) {
       std::printf(
           options->json ? "{\"sweep\":\"%s\",\"job_id\":\"%s\",\"set\":%s}\n" : "%s %s %s\n",
           sweep_id.c_str(), job.id().c_str(),
-          options->json ? casefile::json_quote(description).c_str() : description.c_str());
+          options->json ? hotbed::json_quote(description).c_str() : description.c_str());
     }
     std::fflush(stdout);
     exit_code = 0;
@@ -524,7 +526,7 @@ void add_server_commands(CLI::App& app, int& exit_code) {
         std::printf(
             options->json ? "{\"job_id\":\"%s\",\"state\":\"%s\",\"set\":%s}\n" : "%s %s %s\n",
             id.c_str(), state_name(state).c_str(),
-            options->json ? casefile::json_quote(description).c_str() : description.c_str());
+            options->json ? hotbed::json_quote(description).c_str() : description.c_str());
         std::fflush(stdout);
       });
     for (auto& w : watchers) w.join();

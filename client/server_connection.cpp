@@ -5,7 +5,7 @@
 
 #include "google/rpc/error_details.pb.h"
 #include "google/rpc/status.pb.h"
-#include "hotbed/case/json_reader.h"
+#include "hotbed/core/json_quote.h"
 
 namespace hotbed::cli {
 
@@ -93,11 +93,11 @@ int report_failure(const grpc::Status& status, const ServerOptions& options) {
   std::string fields;
   for (const auto& [field, description] : violations(status)) {
     if (!fields.empty()) fields += ",";
-    fields += "{\"field\":" + casefile::json_quote(field) +
-              ",\"message\":" + casefile::json_quote(description) + "}";
+    fields += "{\"field\":" + hotbed::json_quote(field) +
+              ",\"message\":" + hotbed::json_quote(description) + "}";
   }
   std::printf("{\"event\":\"error\",\"code\":\"%s\",\"message\":%s,\"fields\":[%s]}\n",
-              code_name(status.error_code()), casefile::json_quote(status.error_message()).c_str(),
+              code_name(status.error_code()), hotbed::json_quote(status.error_message()).c_str(),
               fields.c_str());
   return 1;
 }

@@ -15,6 +15,7 @@
 #include <system_error>
 #include <utility>
 
+#include "hotbed/core/json_quote.h"
 #include "server/store/sha256.h"
 
 namespace hotbed::server {
@@ -127,37 +128,7 @@ void check_labels(std::vector<FieldError>& errors, const std::string& field, con
 }
 
 // JSON string literal of arbitrary bytes (control characters escaped, the rest kept as is).
-void append_json_string(std::string& out, const std::string& s) {
-  out += '"';
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  out += '"';
-}
+void append_json_string(std::string& out, const std::string& s) { out += json_quote(s); }
 
 std::string labels_to_json(const Labels& labels) {
   std::string out = "{";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hotbed/core/error.h"
+#include "hotbed/core/json_quote.h"
 
 namespace hotbed::casefile {
 
@@ -40,9 +41,6 @@ const char* json_kind_name(JsonValue::Kind kind);
 
 /// Parses one JSON document. On failure the Error's message is "line L, column C: what".
 Result<JsonValue> parse_json(std::string_view text);
-
-/// `text` as a JSON string literal, quotes included.
-std::string json_quote(std::string_view text);
 
 /// `value` as compact JSON text; numbers keep the literal they were written with.
 std::string write_json(const JsonValue& value);
