@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # hotbed's DEM beside the peer codes (shared/bench/peers.sh: LAMMPS granular, LAMMPS
-# gran/hooke/history, LIGGGHTS) on the same start states, in one session. Rounds alternate
+# gran/hooke/history, LIGGGHTS) on the same start states, in one run. Rounds alternate
 # peers and hotbed so that both see the same machine load; each prints
 #   code phase ranks particle_steps_per_s
 # and the medians over the rounds come last, with hotbed's ratio to the fastest peer.
