@@ -75,12 +75,19 @@ void WatchReactor::shut_down() {
 }
 
 bool WatchReactor::refill() {
-  auto batch = ctx_.store.events(job_id_, next_seq_, ctx_.options.watch_batch);
-  if (!batch) {
-    status_ = from_store_error(batch.error(), job_id_);
-    return false;
+  // Live events come from the hub's memory; older ones (a late watcher's history) from the store.
+  std::vector<JobEvent> events;
+  if (auto recent = ctx_.hub.recent(job_id_, next_seq_, ctx_.options.watch_batch)) {
+    events = std::move(*recent);
+  } else {
+    auto batch = ctx_.store.events(job_id_, next_seq_, ctx_.options.watch_batch);
+    if (!batch) {
+      status_ = from_store_error(batch.error(), job_id_);
+      return false;
+    }
+    events = std::move(*batch);
   }
-  for (const JobEvent& stored : *batch) {
+  for (const JobEvent& stored : events) {
     auto event = to_proto(stored);
     if (!event) {
       // Keep the numbering without gaps even for a payload this build cannot read.
@@ -122,7 +129,11 @@ void WatchReactor::pump() {
     } else {
       bool ok = true;
       if (buffer_.empty()) ok = refill();
-      if (ok && buffer_.empty()) {
+      // A job this server is running announces every event and its end on the hub: nothing
+      // to ask the store until it does (the heartbeat still checks that the job exists).
+      const bool live = !check_store_ && ctx_.hub.latest(job_id_) > 0 && !ctx_.hub.closed(job_id_);
+      check_store_ = false;
+      if (ok && buffer_.empty() && !live) {
         // Nothing stored past next_seq_: learn whether more can come, then look once more,
         // so that an event stored just before the job ended is not missed.
         const bool hub_closed = ctx_.hub.closed(job_id_);
@@ -215,6 +226,10 @@ void WatchReactor::on_heartbeat_timer() {
   if (write) {
     StartWrite(&current_);
   } else {
+    {
+      std::lock_guard lock(mutex_);
+      check_store_ = true;
+    }
     pump();  // the job is gone: pump() ends the stream with NOT_FOUND
   }
 }

@@ -81,6 +81,7 @@ class WatchReactor : public grpc::ServerWriteReactor<v1::JobEvent>,
   bool terminal_sent_ = false;
   bool heartbeat_armed_ = false;
   bool subscribed_ = false;
+  bool check_store_ = false;  ///< the next pump() asks the store even for a live job
   std::optional<Clock::time_point> terminal_seen_;  ///< store said terminal, no event yet
   Clock::time_point last_write_ = Clock::now();
   grpc::Status status_;

@@ -14,6 +14,34 @@ void StreamHub::publish(const std::string& job_id, std::int64_t seq) {
   notify(job_id);
 }
 
+void StreamHub::publish(const JobEvent& event) {
+  {
+    std::lock_guard lock(mutex_);
+    Channel& c = channels_[event.job_id];
+    // Only a run of consecutive seqs answers recent(); a gap starts the run anew.
+    if (!c.recent.empty() && c.recent.back().seq + 1 != event.seq) c.recent.clear();
+    c.recent.push_back(event);
+    if (c.recent.size() > kRecentEvents) c.recent.pop_front();
+    if (event.seq > c.latest) c.latest = event.seq;
+  }
+  notify(event.job_id);
+}
+
+std::optional<std::vector<JobEvent>> StreamHub::recent(const std::string& job_id,
+                                                       std::int64_t from_seq, int limit) const {
+  std::lock_guard lock(mutex_);
+  auto it = channels_.find(job_id);
+  if (it == channels_.end() || it->second.recent.empty()) return std::nullopt;
+  const std::deque<JobEvent>& recent = it->second.recent;
+  if (from_seq < recent.front().seq || recent.back().seq < it->second.latest) return std::nullopt;
+  std::vector<JobEvent> events;
+  if (from_seq > recent.back().seq) return events;
+  for (auto e = recent.begin() + (from_seq - recent.front().seq);
+       e != recent.end() && static_cast<int>(events.size()) < limit; ++e)
+    events.push_back(*e);
+  return events;
+}
+
 void StreamHub::close(const std::string& job_id) {
   {
     std::lock_guard lock(mutex_);

@@ -6,6 +6,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <string_view>
 #include <system_error>
 #include <utility>
@@ -15,6 +16,7 @@
 #include "hotbed/case/to_params.h"
 #include "hotbed/sim/run.h"
 #include "hotbed/stats/frame_stats.h"
+#include "server/worker/event_writer.h"
 #include "server/worker/job_events.h"
 
 namespace hotbed::server {
@@ -73,12 +75,14 @@ bool write_file(const fs::path& file, const std::string& text) {
   return static_cast<bool>(out);
 }
 
-// One job's event channel: stores each event, publishes its seq, and mirrors what happens in the
-// job's log.txt. A store failure here costs the event, never the run; it is noted in log.txt.
+// One job's event channel: queues each event for the job's EventWriter (which stores it and
+// publishes it off the engine thread), and mirrors what happens in the job's log.txt. A store
+// failure here costs the event, never the run; it is noted in log.txt.
 class JobChannel {
  public:
   JobChannel(JobStore& store, StreamHub& hub, std::string id, const fs::path& log_file)
-      : store_(store), hub_(hub), id_(std::move(id)) {
+      : writer_(store, hub, std::move(id),
+                [this](const std::string& what) { note(v1::LOG_LEVEL_ERROR, what); }) {
     if (!log_file.empty()) log_.open(log_file, std::ios::app);
   }
 
@@ -88,13 +92,13 @@ class JobChannel {
       note(v1::LOG_LEVEL_ERROR, "an event of kind " + std::string(kind) + " could not be encoded");
       return;
     }
-    auto seq = store_.append_event(id_, std::string(kind), payload);
-    if (!seq.ok()) {
-      note(v1::LOG_LEVEL_ERROR, "an event was not stored: " + seq.error().to_string());
-      return;
-    }
-    hub_.publish(id_, *seq);
+    writer_.emit(std::string(kind), std::move(payload));
   }
+
+  /// Queues a progress update for the store.
+  void progress(const JobProgress& p) { writer_.progress(p); }
+  /// Waits until every event and progress update so far is stored.
+  void flush() { writer_.flush(); }
 
   /// Each line of `text` as a LogLine event and a line of log.txt.
   void log(std::string_view text) {
@@ -118,18 +122,18 @@ class JobChannel {
     emit(kStateEventKind, state_event(from, to, message));
   }
 
-  /// A line of log.txt only.
+  /// A line of log.txt only; from the engine's thread or the writer's.
   void note(v1::LogLevel level, std::string_view text) {
+    std::lock_guard lock(log_mutex_);
     if (!log_.is_open()) return;
     log_ << utc_now_text() << ' ' << level_name(level) << ' ' << text << '\n';
     log_.flush();
   }
 
  private:
-  JobStore& store_;
-  StreamHub& hub_;
-  std::string id_;
+  std::mutex log_mutex_;
   std::ofstream log_;
+  EventWriter writer_;  ///< last: its thread may call note() until it is joined
 };
 
 // What the earlier runs of a resumed job left in its events.
@@ -161,13 +165,8 @@ EarlierRuns scan_events(JobStore& store, const std::string& id) {
 // `skip_through_step` were stored by an earlier run of the job and are not stored again.
 class JobObserver : public sim::Observer {
  public:
-  JobObserver(JobChannel& channel, JobStore& store, std::string id, std::vector<double> size_edges,
-              EarlierRuns earlier)
-      : channel_(channel),
-        store_(store),
-        id_(std::move(id)),
-        size_edges_(std::move(size_edges)),
-        earlier_(earlier) {}
+  JobObserver(JobChannel& channel, std::vector<double> size_edges, EarlierRuns earlier)
+      : channel_(channel), size_edges_(std::move(size_edges)), earlier_(earlier) {}
 
   void on_frame(const stats::FrameStats& frame, const sim::Progress& progress) override {
     last_ = progress;
@@ -195,16 +194,13 @@ class JobObserver : public sim::Observer {
     p.total_steps = last_.total_steps;
     p.simulated_time_s = last_.time;
     p.end_time_s = last_.end_time;
-    if (StoreStatus s = store_.update_progress(id_, p); !s.ok())
-      channel_.note(v1::LOG_LEVEL_ERROR, "progress not stored: " + s.error().to_string());
+    channel_.progress(p);
     last_write_ = now;
     progress_written_ = true;
     flushed_ = true;
   }
 
   JobChannel& channel_;
-  JobStore& store_;
-  std::string id_;
   std::vector<double> size_edges_;
   EarlierRuns earlier_;
   sim::Progress last_;
@@ -322,6 +318,7 @@ void WorkerPool::work() {
         if (store_.transition(job.id, JobState::kRunning, JobState::kFailed, message).ok()) {
           JobChannel channel(store_, hub_, job.id, {});
           channel.state(JobState::kRunning, JobState::kFailed, message);
+          channel.flush();
           hub_.close(job.id);
         }
       }
@@ -337,11 +334,14 @@ void WorkerPool::run_job(const JobRecord& job) {
   auto dir = store_.job_dir(id);
   JobChannel channel(store_, hub_, id, dir.ok() ? *dir / kLogName : fs::path{});
   const auto finish = [&](JobState to, const std::string& message) {
+    // Every frame and progress update is stored while the job is still RUNNING.
+    channel.flush();
     if (auto t = store_.transition(id, JobState::kRunning, to, message); !t.ok()) {
       channel.note(v1::LOG_LEVEL_ERROR, "state not stored: " + t.error().to_string());
       return;
     }
     channel.state(JobState::kRunning, to, message);
+    channel.flush();
     hub_.close(id);
   };
 
@@ -390,8 +390,7 @@ void WorkerPool::run_job(const JobRecord& job) {
     cancels_.request_stop(id);
 
   const EarlierRuns earlier = resumed ? scan_events(store_, id) : EarlierRuns{};
-  JobObserver observer(channel, store_, id,
-                       stats::agglomerate_size_edges(params->output.agglomerate_size_bins),
+  JobObserver observer(channel, stats::agglomerate_size_edges(params->output.agglomerate_size_bins),
                        earlier);
   sim::RunOptions run_options;
   run_options.output_dir = *dir;
