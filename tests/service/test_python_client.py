@@ -5,7 +5,9 @@ loopback port: validate, submit, watch, fetch, idempotent submits, rich errors a
 usage: test_python_client.py SERVER_BINARY SOURCE_DIR
 (with client/python and the generated stubs' folder on PYTHONPATH)
 """
+import importlib
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -16,6 +18,7 @@ import unittest
 
 import grpc
 import h5py
+from google.protobuf import descriptor_pb2
 
 from hotbed.client import Client, HotbedError, load_case, state_name
 from hotbed.pb import service_pb2
@@ -31,6 +34,18 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
+
+
+def reflection_messages(tmp: str):
+    """The reflection protocol's messages, compiled from the copy in tests/support."""
+    out = os.path.join(tmp, "reflection_pb")
+    os.makedirs(out, exist_ok=True)
+    root = os.path.join(SOURCE, "tests", "support")
+    subprocess.run([shutil.which("protoc") or "protoc", f"-I{root}", f"--python_out={out}",
+                    os.path.join(root, "reflection", "v1alpha", "reflection.proto")],
+                   check=True)
+    sys.path.insert(0, out)
+    return importlib.import_module("reflection.v1alpha.reflection_pb2")
 
 
 class PythonClient(unittest.TestCase):
@@ -186,6 +201,34 @@ class PythonClient(unittest.TestCase):
             self.client.get("not-a-job")
         self.assertEqual(caught.exception.code, grpc.StatusCode.INVALID_ARGUMENT)
         self.assertTrue(caught.exception.field_violations)
+
+    def test_reflection_describes_the_service(self):
+        """A reflection client (v1alpha, as gRPC 1.51 serves it) finds and describes the
+        service without the protos: what grpcurl and other generic tools rely on."""
+        reflection = reflection_messages(self.tmp.name)
+        with grpc.insecure_channel(self.address) as channel:
+            call = channel.stream_stream(
+                "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo",
+                request_serializer=reflection.ServerReflectionRequest.SerializeToString,
+                response_deserializer=reflection.ServerReflectionResponse.FromString)
+            requests = [reflection.ServerReflectionRequest(list_services=""),
+                        reflection.ServerReflectionRequest(
+                            file_containing_symbol="hotbed.v1.SimulationService"),
+                        reflection.ServerReflectionRequest(
+                            file_containing_symbol="hotbed.v1.NoSuchThing")]
+            listed, described, unknown = list(call(iter(requests), timeout=30))
+        names = {s.name for s in listed.list_services_response.service}
+        self.assertIn("hotbed.v1.SimulationService", names)
+        self.assertIn("grpc.health.v1.Health", names)
+        files = [descriptor_pb2.FileDescriptorProto.FromString(b)
+                 for b in described.file_descriptor_response.file_descriptor_proto]
+        services = {f"{f.package}.{s.name}": s for f in files for s in f.service}
+        methods = {m.name for m in services["hotbed.v1.SimulationService"].method}
+        expected = {m.name for m in
+                    service_pb2.DESCRIPTOR.services_by_name["SimulationService"].methods}
+        self.assertEqual(methods, expected)
+        self.assertEqual(len(methods), 9)
+        self.assertEqual(unknown.error_response.error_code, grpc.StatusCode.NOT_FOUND.value[0])
 
     def test_sweep_over_restitution(self):
         jobs = sweep(self.client, TWO_SPHERES, {"contact.restitution": [0.5, 0.9]},
