@@ -1,0 +1,93 @@
+#pragma once
+// Cloud-in-cell (bilinear, x–z) transfer between particles and the gas grid (PHYSICS.md §3;
+// Hockney & Eastwood 1988, §5-3, "CIC" weighting).
+//
+// Deposition onto cell centres x_i = (i+½) dx, z_k = (k+½) dz. For a point (x, z):
+//   s = x/dx − ½,  i0 = ⌊s⌋,  f = s − i0;   weights (1−f) at i0, f at i0+1   (same in z)
+//   the four cells (i0,k0), (i0+1,k0), (i0,k0+1), (i0+1,k0+1) get the products of the 1-D
+//   weights, in that order.
+// Near the side walls, the distributor and the top, a neighbour i0 = −1 or i0+1 = nx (k alike)
+// would lie outside the domain: its weight folds back onto the boundary cell (the index is
+// clamped), so the weights always sum to 1 and the deposited volume is conserved. A point
+// outside the domain is first clamped onto its boundary (a NaN coordinate goes to the far
+// boundary; std::fmin/fmax semantics), so every index is valid.
+//
+// Voidage:   ε_c = 1 − Σ_p w_pc V_p / V_c,   V_p = 4/3 π r_p³ [m³],  V_c = dx dz thickness [m³]
+//   members of agglomerates are deposited as their own spheres. ε is not clamped here: it may
+//   fall below 0.3, even below 0, in an overpacked cell; the gas solver clamps.
+//
+// Interpolation to a point uses the same weights: φ(x, z) = Σ_j w_j φ_cj. It is exact for a
+// field linear in x and z between the outermost cell centres, constant beyond them.
+//
+// Gas velocity at a point: bilinear from the staggered faces, u from the x-faces
+// (i dx, (k+½) dz), i = 0…nx, and w from the z-faces ((i+½) dx, k dz), k = 0…nz; the wall and
+// inlet/outlet faces are part of the data (u = 0 at no-slip side walls). Across the direction
+// in which a face family is offset by half a cell the weights fold as for cell centres.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "hotbed/core/constants.h"
+#include "hotbed/core/vec3.h"
+#include "hotbed/gas/gas_field.h"
+#include "hotbed/gas/gas_grid.h"
+#include "hotbed/particles/particle_store.h"
+
+namespace hotbed::coupling {
+
+/// The four cells a point deposits into (indices may repeat near the boundaries) and their
+/// weights [-], which sum to 1.
+struct CellWeights {
+  std::array<std::int32_t, 4> cell;
+  std::array<double, 4> weight;
+};
+
+/// 1-D linear weights: node j0 gets 1 − f, node j1 gets f (j1 = j0 where a neighbour folded).
+struct LinearWeights1D {
+  int j0;
+  int j1;
+  double f;  ///< weight of j1 [-]
+};
+
+/// 1-D weights of `coordinate` [m], clamped to [0, length], onto nodes at (j + offset) h,
+/// j = 0…n−1: offset ½ and n = cells for cell centres, offset 0 and n = cells + 1 for faces.
+/// A neighbour outside 0…n−1 folds onto the end node.
+inline LinearWeights1D linear_weights_1d(double coordinate, double h, int n, double offset,
+                                         double length) {
+  const double c = std::fmax(0.0, std::fmin(coordinate, length));
+  const double s = c / h - offset;
+  int j0 = static_cast<int>(std::floor(s));
+  double f = s - j0;
+  if (j0 < 0) {  // below the first node: all weight on node 0
+    j0 = 0;
+    f = 0.0;
+  }
+  if (j0 >= n - 1) {  // beyond the last node: all weight on node n−1
+    j0 = n - 1;
+    f = 0.0;
+  }
+  const int j1 = (j0 + 1 < n) ? j0 + 1 : j0;
+  return {j0, j1, f};
+}
+
+/// CIC weights of the point (x, z) [m] onto the cell centres of `g`.
+CellWeights deposit_weights(const gas::GasGrid& g, double x, double z);
+
+/// ε per cell from the spheres of `p` (resized to g.cells()); not clamped.
+void deposit_voidage(const gas::GasGrid& g, const particles::ParticleStore& p,
+                     std::vector<double>& voidage);
+
+/// Bilinear value at (x, z) [m] of a cell-centred field (g.cells() values).
+double interpolate_cell_field(const gas::GasGrid& g, const std::vector<double>& cell_values,
+                              double x, double z);
+
+/// Interstitial gas velocity (u, 0, w) [m/s] at (x, z) [m], bilinear from the staggered faces
+/// of `f` (u on x-faces, w on z-faces); the point is clamped into the domain.
+Vec3 interpolate_gas_velocity(const gas::GasField& f, double x, double z);
+
+/// Volume of a sphere of radius r [m]: 4/3 π r³ [m³].
+inline double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
+
+}  // namespace hotbed::coupling
