@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "hotbed/case/to_params.h"
-#include "hotbed/params/validate.h"
 #include "hotbed/particles/particle_file.h"
+#include "hotbed/sim/case_validation.h"
 
 namespace hotbed::server {
 namespace {
@@ -63,23 +63,8 @@ std::optional<std::int64_t> count_particles(const params::CaseParams& p) {
   return std::nullopt;
 }
 
-std::vector<FieldError> missing_parts(const params::CaseParams& p) {
-  std::vector<FieldError> missing;
-  const auto refuse = [&](bool on, const char* field, const char* what) {
-    if (on) {
-      missing.push_back({std::string(kPrefix) + field,
-                         std::string(what) + " is not available on this server; got true, set "
-                                             "it to false"});
-    }
-  };
-  refuse(p.gas.enabled, "gas.enabled", "the gas phase");
-  refuse(p.energy.enabled, "energy.enabled", "heat transfer");
-  refuse(p.bridges.enabled, "bridges.enabled", "the solid-bridge model");
-  return missing;
-}
-
 std::vector<std::string> build_capabilities(bool tls, bool tokens) {
-  std::vector<std::string> caps = {"dem"};
+  std::vector<std::string> caps = {"dem", "gas"};
   if (tls) caps.emplace_back("tls");
   if (tokens) caps.emplace_back("tokens");
   return caps;
@@ -128,7 +113,7 @@ CaseCheck check_case(const v1::CaseSpec& spec, const std::filesystem::path& base
     return out;
   }
   out.params = std::move(*converted);
-  const params::ValidationReport report = params::validate(out.params);
+  const params::ValidationReport report = sim::validate_case(out.params);
   out.warnings = prefixed(report.warnings);
   if (!report.ok()) {
     out.violations = prefixed(report.errors);
@@ -144,7 +129,6 @@ CaseCheck check_case(const v1::CaseSpec& spec, const std::filesystem::path& base
   out.cost = estimate_cost(out.params, *particles, measured_throughput);
   const CaseCost& c = *out.cost;
 
-  for (auto& f : missing_parts(out.params)) out.violations.push_back(std::move(f));
   if (limits.max_particles > 0 && c.particles > limits.max_particles) {
     out.violations.push_back({"case_spec.particles", std::to_string(c.particles) +
                                                          " particles over the server limit "

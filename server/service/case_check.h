@@ -69,9 +69,6 @@ CaseCost estimate_cost(const params::CaseParams& params, std::int64_t particles,
 /// rows (read from disk); nullopt when the file cannot be read.
 std::optional<std::int64_t> count_particles(const params::CaseParams& params);
 
-/// The physics parts that a case switches on but this build lacks, as field errors.
-std::vector<FieldError> missing_parts(const params::CaseParams& params);
-
 /// The physics parts and service features of this build, lower-case words (ServerInfo).
 std::vector<std::string> build_capabilities(bool tls, bool tokens);
 

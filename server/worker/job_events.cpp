@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 
 namespace hotbed::server {
@@ -70,6 +71,15 @@ v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<doubl
   f->set_contacts(frame.contacts);
   f->set_wall_contacts(frame.wall_contacts);
   f->set_kinetic_energy_j(frame.kinetic_energy);
+  if (frame.bed) {
+    // ΔP is NaN while the gas is still off (settling): then it is left unset.
+    if (std::isfinite(frame.bed->pressure_drop)) {
+      f->set_pressure_drop_pa(frame.bed->pressure_drop);
+      f->set_pressure_drop_ratio(frame.bed->pressure_drop_ratio);
+    }
+    f->set_bed_height_m(frame.bed->bed_height);
+    f->set_bubble_fraction(frame.bed->bubble_fraction);
+  }
   v1::Histogram* sizes = f->mutable_agglomerate_size();
   sizes->mutable_bin_edges()->Add(size_edges.begin(), size_edges.end());
   sizes->mutable_counts()->Add(frame.agglomerate_size_counts.begin(),

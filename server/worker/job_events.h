@@ -29,9 +29,10 @@ v1::JobState to_proto_state(std::optional<JobState> state);
 /// this run's steps per wall-clock second (0 while unknown).
 v1::JobProgress progress_message(const sim::Progress& progress, double earlier_wall_seconds);
 
-/// One stats frame as a JobEvent: the fields FrameStats knows, the agglomerate-size histogram
-/// with `size_edges` (stats::agglomerate_size_edges), the progress. The optional gas and bridge
-/// fields stay unset. The time stamp is now.
+/// One stats frame as a JobEvent: the fields FrameStats knows (the gas fields when the case has
+/// gas; ΔP from when the gas flows), the agglomerate-size histogram with `size_edges`
+/// (stats::agglomerate_size_edges), the progress. The bridge fields stay unset. The time stamp
+/// is now.
 v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<double>& size_edges,
                          const v1::JobProgress& progress);
 

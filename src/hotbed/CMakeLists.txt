@@ -32,8 +32,10 @@ hotbed_module(io DEPS hotbed_particles hotbed_bodies hdf5::hdf5_cpp hdf5::hdf5)
 if(TARGET hotbed_proto)
   hotbed_module(case DEPS hotbed_params hotbed_proto)
 endif()
-hotbed_module(stats DEPS hotbed_particles hotbed_contact hotbed_bodies)
-hotbed_module(sim DEPS hotbed_io hotbed_stats hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
+hotbed_module(gas DEPS hotbed_params Eigen3::Eigen)
+hotbed_module(coupling DEPS hotbed_gas hotbed_particles hotbed_bodies)
+hotbed_module(stats DEPS hotbed_particles hotbed_contact hotbed_bodies hotbed_gas)
+hotbed_module(sim DEPS hotbed_io hotbed_stats hotbed_gas hotbed_coupling hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
                        hotbed_bodies hotbed_io spdlog::spdlog)
 
 add_library(hotbed_engine INTERFACE)

@@ -33,7 +33,7 @@ constexpr const char* kOwner = "alice";
 // Two spheres colliding head on (cases/validation/two_sphere_collision.json), everything but
 // contact switched off. `walls` keeps them in the box for long runs.
 std::string sphere_case(double duration_s, double stats_interval_s, double checkpoint_interval_s,
-                        bool walls, bool gas = false) {
+                        bool walls, bool energy = false) {
   const std::string wall = walls ? "true" : "false";
   return R"({
   "name": "two_spheres", "seed": 1,
@@ -54,9 +54,9 @@ std::string sphere_case(double duration_s, double stats_interval_s, double check
          R"(, "bottom": )" + wall + R"( } },
   "contact": { "normal_stiffness_n_per_m": 800, "restitution": 0.9, "friction": 0.3 },
   "gravity": { "enabled": false },
-  "gas": { "enabled": )" +
-         (gas ? "true" : "false") + R"( },
-  "energy": { "enabled": false },
+  "gas": { "enabled": false },
+  "energy": { "enabled": )" +
+         (energy ? "true" : "false") + R"( },
   "bridges": { "enabled": false },
   "numerics": { "dem_time_step_s": 5e-7, "cfd_time_step_s": 1e-4, "duration_s": )" +
          std::to_string(duration_s) + R"( },
@@ -328,13 +328,13 @@ TEST_F(WorkerPoolTest, APlainStopLetsTheRunningJobFinishAndClaimsNoMore) {
 }
 
 TEST_F(WorkerPoolTest, ACaseTheEngineRefusesFailsWithTheFieldNamed) {
-  const std::string gas = submit(sphere_case(0.001, 1e-4, 0, false, /*gas=*/true));
+  const std::string gas = submit(sphere_case(0.001, 1e-4, 0, false, /*energy=*/true));
   const std::string typo = submit(R"({"name": "x", "numerics": {"duration_ss": 1}})");
   auto pool = make_pool();
   pool->start();
   ASSERT_TRUE(wait_end(gas, JobState::kFailed));
   ASSERT_TRUE(wait_end(typo, JobState::kFailed));
-  EXPECT_NE(get(gas).error.find("gas.enabled"), std::string::npos) << get(gas).error;
+  EXPECT_NE(get(gas).error.find("energy.enabled"), std::string::npos) << get(gas).error;
   EXPECT_NE(get(typo).error.find("duration_ss"), std::string::npos) << get(typo).error;
   for (const auto& id : {gas, typo}) {
     const Decoded d = events(id);

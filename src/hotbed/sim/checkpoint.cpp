@@ -71,6 +71,54 @@ Status read_fields(const Hdf5File& file, const std::string& group, Store& store)
   return status;
 }
 
+// The gas field and the drag summed over the current CFD step, when the case has gas.
+Status write_gas(Hdf5File& f, const SimulationState& state) {
+  const gas::GasField& g = state.gas;
+  if (g.pressure.empty()) return {};
+  const coupling::DragAccumulator& d = state.drag_sum;
+  const auto doubles = [](const std::vector<double>& v) { return std::span<const double>(v); };
+  for (const Status& s :
+       {f.write("/gas/u", doubles(g.u)), f.write("/gas/w", doubles(g.w)),
+        f.write("/gas/pressure", doubles(g.pressure)), f.write("/gas/voidage", doubles(g.voidage)),
+        f.write("/gas/voidage_old", doubles(g.voidage_old)),
+        f.write("/gas/temperature", doubles(g.temperature)),
+        f.write("/gas/drag_sum/k", doubles(d.k)), f.write("/gas/drag_sum/kvx", doubles(d.kvx)),
+        f.write("/gas/drag_sum/kvz", doubles(d.kvz))})
+    if (!s.ok()) return s;
+  for (const Status& s : {f.set_attribute("/gas", "nx", static_cast<std::int64_t>(g.grid.nx)),
+                          f.set_attribute("/gas", "nz", static_cast<std::int64_t>(g.grid.nz)),
+                          f.set_attribute("/gas/drag_sum", "weight", d.weight)})
+    if (!s.ok()) return s;
+  return {};
+}
+
+// Reads what write_gas() wrote into state.gas (whose grid comes from the case) and
+// state.drag_sum; a checkpoint without /gas leaves both empty.
+Status read_gas(const Hdf5File& f, SimulationState& state) {
+  if (!f.exists("/gas/pressure")) return {};
+  gas::GasField& g = state.gas;
+  coupling::DragAccumulator& d = state.drag_sum;
+  std::vector<double>* targets[] = {&g.u,           &g.w, &g.pressure, &g.voidage, &g.voidage_old,
+                                    &g.temperature, &d.k, &d.kvx,      &d.kvz};
+  const char* names[] = {"u",           "w",          "pressure",     "voidage",     "voidage_old",
+                         "temperature", "drag_sum/k", "drag_sum/kvx", "drag_sum/kvz"};
+  for (int k = 0; k < 9; ++k) {
+    auto data = f.read<double>(std::string("/gas/") + names[k]);
+    if (!data.ok()) return data.error();
+    *targets[k] = std::move(*data);
+  }
+  auto nx = f.read_attribute<std::int64_t>("/gas", "nx");
+  auto nz = f.read_attribute<std::int64_t>("/gas", "nz");
+  auto weight = f.read_attribute<double>("/gas/drag_sum", "weight");
+  for (const Error* e : {nx.ok() ? nullptr : &nx.error(), nz.ok() ? nullptr : &nz.error(),
+                         weight.ok() ? nullptr : &weight.error()})
+    if (e) return *e;
+  g.grid.nx = static_cast<int>(*nx);
+  g.grid.nz = static_cast<int>(*nz);
+  d.weight = *weight;
+  return {};
+}
+
 Result<std::size_t> length_of(const Hdf5File& file, const std::string& path) {
   auto dims = file.dimensions(path);
   if (!dims.ok()) return dims.error();
@@ -104,7 +152,8 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.write("/neighbors/positions_at_build",
                   std::span<const Vec3>(state.neighbors.positions_at_build())),
           f.write("/walls/shear", std::span<const Vec3>(state.wall_shear)),
-          f.write("/walls/touching", std::span<const std::uint8_t>(state.wall_touching))})
+          f.write("/walls/touching", std::span<const std::uint8_t>(state.wall_touching)),
+          write_gas(f, state)})
       if (!s.ok()) return s;
     if (Status s = f.close(); !s.ok()) return s;
   }
@@ -175,6 +224,7 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
       state.wall_shear.size() != *n * contact::kWallSlots)
     return Error{path.string() + ": inconsistent checkpoint (list, history and particles differ)"};
   if (Status s = state.bodies.check(state.particles); !s.ok()) return s.error();
+  if (Status s = read_gas(f, state); !s.ok()) return s.error();
   return info;
 }
 

@@ -58,12 +58,12 @@ void DemStepper::prepare(SimulationState& s) {
   s.wall_shear = wall_shear;
 }
 
-void DemStepper::step(SimulationState& s) {
+void DemStepper::step(SimulationState& s, ParticleForcing* forcing) {
   team_ = threads_for(s.particles.size(), threads_);
   const bool moved_far = integrate_first_half(s);
   if (moved_far) rebuild_neighbors(s);
   compute_pair_forces(s);
-  finish_forces_and_integrate(s, true);
+  finish_forces_and_integrate(s, true, forcing);
   ++s.step;
   s.time = static_cast<double>(s.step) * dt_;
 }
@@ -125,7 +125,7 @@ std::vector<std::int32_t> DemStepper::sort_spatially(SimulationState& s) const {
 
 void DemStepper::compute_forces(SimulationState& s) {
   compute_pair_forces(s);
-  finish_forces_and_integrate(s, false);
+  finish_forces_and_integrate(s, false, nullptr);
 }
 
 void DemStepper::update_ranges(const neighbor::VerletList& list) {
@@ -200,7 +200,8 @@ void DemStepper::compute_pair_forces(SimulationState& s) {
   }
 }
 
-void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick) {
+void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick,
+                                             ParticleForcing* forcing) {
   auto& p = s.particles;
   const int n = static_cast<int>(p.size());
   const int ranges = static_cast<int>(ranges_.size());
@@ -221,14 +222,30 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick) {
     p.force[i] = f;
     p.torque[i] = tq;
     // Free spheres take their second half kick here; members wait for their body.
-    if (kick && p.body[i] < 0) {
+    if (kick && !forcing && p.body[i] < 0) {
       p.velocity[i] += (half / p.mass[i]) * f;
       p.angular_velocity[i] += (half / p.inertia[i]) * tq;
     }
   }
+  if (forcing) {
+    forcing->add_forces(p);
+    if (kick) kick_free_spheres(s);
+  }
   if (s.bodies.size() > 0) {
     bodies::gather_forces(s.bodies, p);
     if (kick) bodies::final_integrate(s.bodies, p, dt_);
+  }
+}
+
+void DemStepper::kick_free_spheres(SimulationState& s) {
+  auto& p = s.particles;
+  const int n = static_cast<int>(p.size());
+  const double half = 0.5 * dt_;
+#pragma omp parallel for schedule(static) num_threads(team_)
+  for (int i = 0; i < n; ++i) {
+    if (p.body[i] >= 0) continue;
+    p.velocity[i] += (half / p.mass[i]) * p.force[i];
+    p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
   }
 }
 

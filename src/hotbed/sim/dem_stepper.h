@@ -21,14 +21,23 @@
 
 namespace hotbed::sim {
 
+/// Forces on the spheres that do not come from contacts or gravity (the gas drag), added into
+/// ParticleStore::force once per step after the contact forces and before the second half kick,
+/// so they see the same positions and half-step velocities as the contact damping does.
+class ParticleForcing {
+ public:
+  virtual ~ParticleForcing() = default;
+  virtual void add_forces(particles::ParticleStore& p) = 0;
+};
+
 class DemStepper {
  public:
   DemStepper(const params::CaseParams& p, int threads);
 
   /// Builds the neighbour list and the forces of the current positions (before the first step).
   void prepare(SimulationState& s);
-  /// Advances one DEM step.
-  void step(SimulationState& s);
+  /// Advances one DEM step; `forcing`, when given, adds its forces to this step's.
+  void step(SimulationState& s, ParticleForcing* forcing = nullptr);
 
   /// Threads worth using for `particles` spheres: below kMinParticlesPerThread spheres per
   /// thread the synchronisation of a step costs more than the thread saves. A pure function of
@@ -49,8 +58,11 @@ class DemStepper {
   /// Pair, wall and gravity forces for the current positions (no kick).
   void compute_forces(SimulationState& s);
   void compute_pair_forces(SimulationState& s);
-  /// Sums the thread buffers, adds walls and gravity, and with `kick` the second half kick.
-  void finish_forces_and_integrate(SimulationState& s, bool kick);
+  /// Sums the thread buffers, adds walls, gravity and `forcing`, and with `kick` the second
+  /// half kick.
+  void finish_forces_and_integrate(SimulationState& s, bool kick, ParticleForcing* forcing);
+  /// The second half kick of the free spheres.
+  void kick_free_spheres(SimulationState& s);
   void add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const;
 
   contact::ContactModel model_;

@@ -1,16 +1,18 @@
 #include "hotbed/sim/run.h"
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
 #include "hotbed/bodies/multisphere_merge.h"
 #include "hotbed/core/timer.h"
 #include "hotbed/io/results_writer.h"
-#include "hotbed/params/validate.h"
 #include "hotbed/particles/insertion.h"
+#include "hotbed/sim/case_validation.h"
 #include "hotbed/sim/checkpoint.h"
 #include "hotbed/sim/dem_stepper.h"
+#include "hotbed/sim/gas_coupling.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -35,10 +37,12 @@ struct Schedule {
   std::int64_t stats_every = 0;
   std::int64_t snapshot_every = 0;
   std::int64_t checkpoint_every = 0;
+  std::int64_t cfd_every = 0;  ///< DEM sub-steps per CFD step
 
   static Schedule of(const params::CaseParams& p) {
     const double dt = p.numerics.dem_time_step;
     Schedule s;
+    s.cfd_every = std::max<std::int64_t>(1, std::llround(p.numerics.cfd_time_step / dt));
     s.settle_steps = p.settling.enabled ? std::llround(p.settling.duration / dt) : 0;
     s.total_steps = s.settle_steps + std::llround(p.numerics.duration / dt);
     s.stats_every = steps_per(p.output.stats_interval, dt);
@@ -49,23 +53,7 @@ struct Schedule {
   static bool due(std::int64_t step, std::int64_t every) { return every > 0 && step % every == 0; }
 };
 
-// The gas phase, the energy equations and the solid bridges are not part of this build; a
-// case that switches them on is refused rather than silently run without them.
-std::vector<FieldError> unavailable_parts(const params::CaseParams& p) {
-  std::vector<FieldError> missing;
-  const auto refuse = [&](bool on, const char* field, const char* what) {
-    if (on)
-      missing.push_back({field, std::string(what) +
-                                    " is not available in this build of hotbed yet; got true, "
-                                    "set it to false"});
-  };
-  refuse(p.gas.enabled, "gas.enabled", "the gas phase");
-  refuse(p.energy.enabled, "energy.enabled", "heat transfer");
-  refuse(p.bridges.enabled, "bridges.enabled", "the solid-bridge model");
-  return missing;
-}
-
-io::TimeseriesRow timeseries_row(const stats::FrameStats& f, double merge_energy_loss) {
+io::TimeseriesRow dem_columns(const stats::FrameStats& f, double merge_energy_loss) {
   io::TimeseriesRow row;
   row.add("time", f.time)
       .add("step", f.step)
@@ -82,6 +70,16 @@ io::TimeseriesRow timeseries_row(const stats::FrameStats& f, double merge_energy
   return row;
 }
 
+io::TimeseriesRow timeseries_row(const stats::FrameStats& f, double merge_energy_loss) {
+  io::TimeseriesRow row = dem_columns(f, merge_energy_loss);
+  if (f.bed)
+    row.add("pressure_drop", f.bed->pressure_drop)
+        .add("pressure_drop_ratio", f.bed->pressure_drop_ratio)
+        .add("bed_height", f.bed->bed_height)
+        .add("bubble_fraction", f.bed->bubble_fraction);
+  return row;
+}
+
 // Everything one call of run() holds.
 class Runner {
  public:
@@ -93,7 +91,9 @@ class Runner {
         schedule_(Schedule::of(p)),
         state_(Vec3::Zero(), Vec3(p.geometry.width, p.geometry.thickness, p.geometry.height),
                p.numerics.neighbor_skin),
-        stepper_(p, threads) {}
+        stepper_(p, threads) {
+    if (p.gas.enabled) gas_.emplace(p);
+  }
 
   Result<RunSummary> execute(std::stop_token stop);
 
@@ -107,6 +107,12 @@ class Runner {
   int phase() const {
     return state_.step <= schedule_.settle_steps && schedule_.settle_steps ? 0 : 1;
   }
+  /// The gas flows once settling is over (and not at all in a case without gas).
+  bool gas_flows() const { return gas_ && state_.step >= schedule_.settle_steps; }
+  /// One DEM step, preceded by a CFD step at the start of each CFD interval.
+  Status advance();
+  /// The frame's fluidization statistics, in a case with gas.
+  std::optional<stats::BedStats> bed_stats();
 
   const params::CaseParams& p_;
   const RunOptions& options_;
@@ -115,6 +121,7 @@ class Runner {
   Schedule schedule_;
   SimulationState state_;
   DemStepper stepper_;
+  std::optional<GasCoupling> gas_;
   std::optional<io::ResultsWriter> results_;
   WallTimer timer_;
   std::int64_t start_step_ = 0;
@@ -130,6 +137,7 @@ Status Runner::start_fresh() {
     state_.merge_energy_loss += merged->energy_lost;
   }
   stepper_.prepare(state_);
+  if (gas_) gas_->allocate(state_);
   auto writer = io::ResultsWriter::create(
       options_.output_dir, io::RunInfo{HOTBED_VERSION, options_.case_json, p_.seed, threads_});
   if (!writer.ok()) return writer.error();
@@ -142,6 +150,18 @@ Status Runner::start_fresh() {
 Status Runner::start_from_checkpoint() {
   auto info = read_checkpoint(options_.restart_from, state_);
   if (!info.ok()) return info.error();
+  if (gas_) {
+    const gas::GasGrid& grid = gas_->solver().grid();
+    if (state_.gas.grid.nx != grid.nx || state_.gas.grid.nz != grid.nz ||
+        state_.gas.pressure.size() != grid.cells() || state_.gas.u.size() != grid.x_faces() ||
+        state_.gas.w.size() != grid.z_faces())
+      return Error{options_.restart_from.string() +
+                   ": the checkpoint holds no gas field on this case's grid (gas.cells_x " +
+                   std::to_string(grid.nx) + ", gas.cells_z " + std::to_string(grid.nz) + ")"};
+    state_.gas.grid = grid;
+    if (Status s = gas_->restore(state_); !s.ok())
+      return Error{options_.restart_from.string() + ": " + s.error().message};
+  }
   const std::size_t n = state_.particles.size();
   if (DemStepper::threads_for(n, info->threads) != DemStepper::threads_for(n, threads_))
     observer_.on_log("checkpoint written with " + std::to_string(info->threads) +
@@ -161,8 +181,16 @@ Status Runner::emit_frame() {
   f.time = state_.time;
   f.step = state_.step;
   f.phase = phase();
+  f.bed = bed_stats();
   if (Status s = results_->append_timeseries(timeseries_row(f, state_.merge_energy_loss)); !s.ok())
     return s;
+  if (f.bed) {
+    const gas::GasGrid& g = state_.gas.grid;
+    std::vector<double> z(g.nz);
+    for (int k = 0; k < g.nz; ++k) z[k] = g.cell_z(k);
+    if (Status s = results_->append_profile("voidage", z, f.bed->voidage_profile); !s.ok())
+      return s;
+  }
   const auto edges = stats::agglomerate_size_edges(p_.output.agglomerate_size_bins);
   if (Status s =
           results_->append_distribution("agglomerate_size", edges, f.agglomerate_size_counts);
@@ -183,6 +211,23 @@ Status Runner::emit_frame() {
                                          static_cast<double>(state_.particles.size()) /
                                          progress.wall_seconds;
   observer_.on_frame(f, progress);
+  return {};
+}
+
+std::optional<stats::BedStats> Runner::bed_stats() {
+  if (!gas_) return std::nullopt;
+  // While the gas is off the voidage is deposited for the statistics alone.
+  if (!gas_flows()) gas_->deposit(state_);
+  const double pressure_drop =
+      gas_flows() ? gas_->pressure_drop(state_) : std::numeric_limits<double>::quiet_NaN();
+  const double g = p_.gravity.enabled ? std::abs(p_.gravity.acceleration.z()) : 0.0;
+  return stats::compute_bed_stats(state_.particles, state_.gas, pressure_drop, g);
+}
+
+Status Runner::advance() {
+  if (gas_flows() && (state_.step - schedule_.settle_steps) % schedule_.cfd_every == 0)
+    if (Status s = gas_->gas_step(state_); !s.ok()) return s;
+  stepper_.step(state_, gas_flows() ? &*gas_ : nullptr);
   return {};
 }
 
@@ -209,6 +254,7 @@ Status Runner::write_snapshot() {
 }
 
 Status Runner::checkpoint() {
+  if (gas_) gas_->save(state_);
   return write_checkpoint(options_.output_dir / kCheckpointName, state_,
                           CheckpointInfo{options_.case_json, threads_});
 }
@@ -238,7 +284,7 @@ Result<RunSummary> Runner::execute(std::stop_token stop) {
       status = RunStatus::kStopped;
       break;
     }
-    stepper_.step(state_);
+    if (Status s = advance(); !s.ok()) return s.error();
     const std::int64_t step = state_.step;
     if (Schedule::due(step, schedule_.stats_every))
       if (Status s = emit_frame(); !s.ok()) return s.error();
@@ -262,10 +308,8 @@ Result<RunSummary> Runner::execute(std::stop_token stop) {
 
 Result<RunSummary> run(const params::CaseParams& p, const RunOptions& options, Observer& observer,
                        std::stop_token stop) {
-  const params::ValidationReport report = params::validate(p);
+  const params::ValidationReport report = validate_case(p);
   if (!report.errors.empty()) return Error{"the case is not valid", report.errors};
-  if (std::vector<FieldError> missing = unavailable_parts(p); !missing.empty())
-    return Error{"the case needs parts this build of hotbed does not have yet", missing};
   for (const FieldError& w : report.warnings)
     observer.on_log("warning: " + w.field + ": " + w.message);
   const int threads = resolve_threads(options.threads);

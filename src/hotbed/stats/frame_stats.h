@@ -8,10 +8,12 @@
 //   agglomerates   bodies of two or more spheres: count, spheres in them, the largest
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "hotbed/contact/pair_history.h"
 #include "hotbed/particles/particle_store.h"
+#include "hotbed/stats/bed_stats.h"
 
 namespace hotbed::stats {
 
@@ -28,6 +30,9 @@ struct FrameStats {
   double mean_particle_temperature = 0.0;             ///< [K]
   double max_particle_temperature = 0.0;              ///< [K]
   std::vector<std::int64_t> agglomerate_size_counts;  ///< bins 1, 2, …, N−1, ≥ N spheres
+  /// Fluidization statistics, in a case with gas; pressure_drop and its ratio are NaN while
+  /// the gas is still off (settling).
+  std::optional<BedStats> bed;
 };
 
 /// Bin edges [spheres] of the agglomerate-size histogram with `bins` bins: 1, 2, …, bins, ∞.

@@ -1,0 +1,411 @@
+#include "hotbed/gas/gas_solver.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "hotbed/params/field_checks.h"
+
+namespace hotbed::gas {
+namespace {
+
+// a ∂φ/∂s at node P with neighbours m (upstream for a > 0) and p, spacing h [m]: central where
+// the cell Péclet number |a| h/ν ≤ 2, first-order upwind above (Spalding's hybrid scheme).
+inline double advection(double a, double phi_m, double phi_c, double phi_p, double h, double nu) {
+  if (std::abs(a) * h <= 2.0 * nu) return a * (phi_p - phi_m) / (2.0 * h);
+  return a > 0.0 ? a * (phi_c - phi_m) / h : a * (phi_p - phi_c) / h;
+}
+
+bool same_grid(const GasGrid& a, const GasGrid& b) {
+  return a.nx == b.nx && a.nz == b.nz && a.width == b.width && a.height == b.height &&
+         a.thickness == b.thickness;
+}
+
+GasGrid case_grid(const params::CaseParams& p) {
+  GasGrid g;
+  g.nx = p.gas.cells_x;
+  g.nz = p.gas.cells_z;
+  g.width = p.geometry.width;
+  g.height = p.geometry.height;
+  g.thickness = p.geometry.thickness;
+  return g;
+}
+
+GasSolverSettings case_settings(const params::CaseParams& p) {
+  GasSolverSettings s;
+  s.inlet_superficial_velocity = p.gas.inlet_superficial_velocity;
+  s.outlet_pressure = p.gas.outlet_pressure;
+  s.gravity = p.gravity.enabled ? p.gravity.acceleration : Vec3::Zero();
+  s.side_walls = p.gas.side_walls;
+  s.voidage_floor = p.gas.voidage_floor;
+  s.temperature = p.gas.initial_temperature;
+  return s;
+}
+
+}  // namespace
+
+// The pressure-correction matrix A φ = b: A_cc = Σ_f T_f, A_cn = −T_f over the cell's open
+// faces, T_f = ε_f a_f A_f / h_f (h_f = dz/2 at the outlet, Dirichlet φ = 0). Only the upper
+// triangle is stored; cells are numbered along the shorter grid direction, which keeps the
+// bandwidth at min(nx, nz) and lets the natural ordering factorise without a copy.
+struct GasSolver::PressureSystem {
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  Matrix matrix;
+  Eigen::SimplicialLDLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt;
+  std::vector<int> row;    // cell → unknown
+  std::vector<int> diag;   // unknown → position of A_cc in the value array
+  std::vector<int> x_off;  // x-face → position of its off-diagonal (−1: wall)
+  std::vector<int> z_off;  // z-face → position of its off-diagonal (−1: inlet, outlet)
+  std::vector<double> coef_x, coef_z;          // T_f of the factorised matrix
+  std::vector<double> coef_x_new, coef_z_new;  // T_f of this step
+  Eigen::VectorXd rhs, phi;
+  bool factorized = false;
+
+  explicit PressureSystem(const GasGrid& g)
+      : row(g.cells()),
+        diag(g.cells()),
+        x_off(g.x_faces(), -1),
+        z_off(g.z_faces(), -1),
+        coef_x(g.x_faces(), 0.0),
+        coef_z(g.z_faces(), 0.0),
+        coef_x_new(g.x_faces(), 0.0),
+        coef_z_new(g.z_faces(), 0.0),
+        rhs(static_cast<Eigen::Index>(g.cells())),
+        phi(static_cast<Eigen::Index>(g.cells())) {
+    const bool x_fastest = g.nx <= g.nz;
+    for (int k = 0; k < g.nz; ++k) {
+      for (int i = 0; i < g.nx; ++i) row[g.cell(i, k)] = x_fastest ? i + g.nx * k : k + g.nz * i;
+    }
+    std::vector<Eigen::Triplet<double, int>> entries;
+    entries.reserve(3 * g.cells());
+    auto upper = [&](std::size_t a, std::size_t b) {
+      entries.emplace_back(std::min(row[a], row[b]), std::max(row[a], row[b]), 1.0);
+    };
+    for (std::size_t c = 0; c < g.cells(); ++c) upper(c, c);
+    for (int k = 0; k < g.nz; ++k) {
+      for (int i = 1; i < g.nx; ++i) upper(g.cell(i - 1, k), g.cell(i, k));
+    }
+    for (int k = 1; k < g.nz; ++k) {
+      for (int i = 0; i < g.nx; ++i) upper(g.cell(i, k - 1), g.cell(i, k));
+    }
+    const auto n = static_cast<int>(g.cells());
+    matrix.resize(n, n);
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    matrix.makeCompressed();
+    auto position = [&](std::size_t a, std::size_t b) {
+      const int r = std::min(row[a], row[b]), col = std::max(row[a], row[b]);
+      const int* inner = matrix.innerIndexPtr();
+      const int begin = matrix.outerIndexPtr()[col], end = matrix.outerIndexPtr()[col + 1];
+      return static_cast<int>(std::lower_bound(inner + begin, inner + end, r) - inner);
+    };
+    for (std::size_t c = 0; c < g.cells(); ++c) diag[row[c]] = position(c, c);
+    for (int k = 0; k < g.nz; ++k) {
+      for (int i = 1; i < g.nx; ++i)
+        x_off[g.x_face(i, k)] = position(g.cell(i - 1, k), g.cell(i, k));
+    }
+    for (int k = 1; k < g.nz; ++k) {
+      for (int i = 0; i < g.nx; ++i)
+        z_off[g.z_face(i, k)] = position(g.cell(i, k - 1), g.cell(i, k));
+    }
+    ldlt.analyzePattern(matrix);
+  }
+};
+
+GasSolver::GasSolver(const params::CaseParams& params)
+    : GasSolver(case_grid(params), gas_properties(params.gas), case_settings(params)) {}
+
+GasSolver::GasSolver(const GasGrid& grid, const GasProperties& properties,
+                     const GasSolverSettings& settings)
+    : grid_(grid),
+      properties_(properties),
+      settings_(settings),
+      eps_(grid.cells()),
+      eps_old_(grid.cells()),
+      eps_u_(grid.x_faces()),
+      k_u_(grid.x_faces()),
+      kv_u_(grid.x_faces()),
+      eps_w_(grid.z_faces()),
+      k_w_(grid.z_faces()),
+      kv_w_(grid.z_faces()),
+      eps_corner_(static_cast<std::size_t>(grid.nx + 1) * (grid.nz + 1)),
+      u_star_(grid.x_faces(), 0.0),
+      w_star_(grid.z_faces(), 0.0),
+      a_u_(grid.x_faces(), 0.0),
+      a_w_(grid.z_faces(), 0.0) {
+  if (grid.nx >= 1 && grid.nz >= 1) system_ = std::make_unique<PressureSystem>(grid);
+}
+
+GasSolver::~GasSolver() = default;
+GasSolver::GasSolver(GasSolver&&) noexcept = default;
+GasSolver& GasSolver::operator=(GasSolver&&) noexcept = default;
+
+GasField GasSolver::initial_field() const {
+  GasField f(grid_, settings_.outlet_pressure, settings_.temperature);
+  const double rho_g = properties_.density * settings_.gravity.z();
+  for (int k = 0; k < grid_.nz; ++k) {
+    const double p = settings_.outlet_pressure - rho_g * (grid_.height - grid_.cell_z(k));
+    for (int i = 0; i < grid_.nx; ++i) f.pressure[grid_.cell(i, k)] = p;
+  }
+  std::fill(f.w.begin(), f.w.end(), settings_.inlet_superficial_velocity);
+  return f;
+}
+
+double GasSolver::pressure_drop(const GasField& field) const {
+  return gas::pressure_drop(field, properties_, settings_.gravity.z(), settings_.outlet_pressure);
+}
+
+void GasSolver::face_coefficients(const GasField& f, const MomentumExchange& m) {
+  const GasGrid& g = grid_;
+  const double floor = settings_.voidage_floor;
+  for (std::size_t c = 0; c < g.cells(); ++c) {
+    eps_[c] = std::max(f.voidage[c], floor);
+    eps_old_[c] = std::max(f.voidage_old[c], floor);
+  }
+  const bool particles = !m.coefficient.empty();
+  auto k_of = [&](std::size_t c) { return particles ? m.coefficient[c] : 0.0; };
+  auto kvx_of = [&](std::size_t c) { return particles ? m.particle_momentum_x[c] : 0.0; };
+  auto kvz_of = [&](std::size_t c) { return particles ? m.particle_momentum_z[c] : 0.0; };
+  for (int k = 0; k < g.nz; ++k) {
+    for (int i = 0; i <= g.nx; ++i) {
+      const std::size_t a = g.cell(std::max(i - 1, 0), k), b = g.cell(std::min(i, g.nx - 1), k);
+      const std::size_t fu = g.x_face(i, k);
+      eps_u_[fu] = 0.5 * (eps_[a] + eps_[b]);
+      k_u_[fu] = 0.5 * (k_of(a) + k_of(b));
+      kv_u_[fu] = 0.5 * (kvx_of(a) + kvx_of(b));
+    }
+  }
+  for (int k = 0; k <= g.nz; ++k) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t a = g.cell(i, std::max(k - 1, 0)), b = g.cell(i, std::min(k, g.nz - 1));
+      const std::size_t fw = g.z_face(i, k);
+      eps_w_[fw] = 0.5 * (eps_[a] + eps_[b]);
+      k_w_[fw] = 0.5 * (k_of(a) + k_of(b));
+      kv_w_[fw] = 0.5 * (kvz_of(a) + kvz_of(b));
+    }
+  }
+  // Corners (i dx, k dz): the mean over the (up to four) cells that touch them.
+  for (int k = 0; k <= g.nz; ++k) {
+    for (int i = 0; i <= g.nx; ++i) {
+      double sum = 0.0;
+      int n = 0;
+      for (int kk = std::max(k - 1, 0); kk <= std::min(k, g.nz - 1); ++kk) {
+        for (int ii = std::max(i - 1, 0); ii <= std::min(i, g.nx - 1); ++ii) {
+          sum += eps_[g.cell(ii, kk)];
+          ++n;
+        }
+      }
+      eps_corner_[static_cast<std::size_t>(i + (g.nx + 1) * k)] = sum / n;
+    }
+  }
+}
+
+void GasSolver::predict_u(const GasField& f, double dt) {
+  const GasGrid& g = grid_;
+  const double dx = g.dx(), dz = g.dz();
+  const double rho = properties_.density, mu = properties_.viscosity;
+  const double nu = mu / rho;
+  const double gx = settings_.gravity.x();
+  const auto corner = [&](int i, int k) {
+    return eps_corner_[static_cast<std::size_t>(i + (g.nx + 1) * k)];
+  };
+  const std::vector<double>& u = f.u;
+  const std::vector<double>& w = f.w;
+  for (int k = 0; k < g.nz; ++k) {
+    u_star_[g.x_face(0, k)] = 0.0;
+    u_star_[g.x_face(g.nx, k)] = 0.0;
+    for (int i = 1; i < g.nx; ++i) {
+      const std::size_t fu = g.x_face(i, k);
+      const double uc = u[fu], uw = u[fu - 1], ue = u[fu + 1];
+      const double us = k > 0 ? u[g.x_face(i, k - 1)] : -uc;        // u = 0 at the inlet
+      const double un = k < g.nz - 1 ? u[g.x_face(i, k + 1)] : uc;  // ∂u/∂z = 0 at the outlet
+      const double wbar = 0.25 * (w[g.z_face(i - 1, k)] + w[g.z_face(i, k)] +
+                                  w[g.z_face(i - 1, k + 1)] + w[g.z_face(i, k + 1)]);
+      const double adv = advection(uc, uw, uc, ue, dx, nu) + advection(wbar, us, uc, un, dz, nu);
+      const double visc =
+          mu * ((eps_[g.cell(i, k)] * (ue - uc) - eps_[g.cell(i - 1, k)] * (uc - uw)) / (dx * dx) +
+                (corner(i, k + 1) * (un - uc) - corner(i, k) * (uc - us)) / (dz * dz));
+      const double dpdx = (f.pressure[g.cell(i, k)] - f.pressure[g.cell(i - 1, k)]) / dx;
+      const double ef = eps_u_[fu];
+      const double rhs = ef * rho * (uc / dt - adv + gx) + visc - dpdx + kv_u_[fu];
+      const double lhs = ef * rho / dt + k_u_[fu];
+      u_star_[fu] = rhs / lhs;
+      a_u_[fu] = 1.0 / lhs;
+    }
+  }
+}
+
+void GasSolver::predict_w(const GasField& f, double dt) {
+  const GasGrid& g = grid_;
+  const double dx = g.dx(), dz = g.dz();
+  const double rho = properties_.density, mu = properties_.viscosity;
+  const double nu = mu / rho;
+  const double gz = settings_.gravity.z();
+  const double wall = settings_.side_walls == params::SideWallCondition::kFreeSlip ? 1.0 : -1.0;
+  const double u_in = settings_.inlet_superficial_velocity;
+  const auto corner = [&](int i, int k) {
+    return eps_corner_[static_cast<std::size_t>(i + (g.nx + 1) * k)];
+  };
+  const std::vector<double>& u = f.u;
+  const std::vector<double>& w = f.w;
+  for (int i = 0; i < g.nx; ++i) w_star_[g.z_face(i, 0)] = u_in / eps_w_[g.z_face(i, 0)];
+  for (int k = 1; k <= g.nz; ++k) {
+    const bool top = k == g.nz;
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t fw = g.z_face(i, k);
+      const double wc = w[fw];
+      const double ws = w[g.z_face(i, k - 1)];
+      const double wn = top ? wc : w[g.z_face(i, k + 1)];  // ∂w/∂z = 0 at the outlet
+      const double ww = i > 0 ? w[fw - 1] : wall * wc;
+      const double we = i < g.nx - 1 ? w[fw + 1] : wall * wc;
+      const double ubar = top ? 0.5 * (u[g.x_face(i, k - 1)] + u[g.x_face(i + 1, k - 1)])
+                              : 0.25 * (u[g.x_face(i, k - 1)] + u[g.x_face(i + 1, k - 1)] +
+                                        u[g.x_face(i, k)] + u[g.x_face(i + 1, k)]);
+      const double adv = advection(ubar, ww, wc, we, dx, nu) + advection(wc, ws, wc, wn, dz, nu);
+      const double eps_n = top ? 0.0 : eps_[g.cell(i, k)];
+      const double visc =
+          mu * ((corner(i + 1, k) * (we - wc) - corner(i, k) * (wc - ww)) / (dx * dx) +
+                (eps_n * (wn - wc) - eps_[g.cell(i, k - 1)] * (wc - ws)) / (dz * dz));
+      const double p_below = f.pressure[g.cell(i, k - 1)];
+      const double dpdz = top ? (settings_.outlet_pressure - p_below) / (0.5 * dz)
+                              : (f.pressure[g.cell(i, k)] - p_below) / dz;
+      const double ef = eps_w_[fw];
+      const double rhs = ef * rho * (wc / dt - adv + gz) + visc - dpdz + kv_w_[fw];
+      const double lhs = ef * rho / dt + k_w_[fw];
+      w_star_[fw] = rhs / lhs;
+      a_w_[fw] = 1.0 / lhs;
+    }
+  }
+}
+
+bool GasSolver::assemble_and_factorize() {
+  const GasGrid& g = grid_;
+  PressureSystem& s = *system_;
+  const double area_x = g.dz() * g.thickness, area_z = g.dx() * g.thickness;
+  for (int k = 0; k < g.nz; ++k) {
+    for (int i = 1; i < g.nx; ++i) {
+      const std::size_t fu = g.x_face(i, k);
+      s.coef_x_new[fu] = eps_u_[fu] * a_u_[fu] * area_x / g.dx();
+    }
+  }
+  for (int k = 1; k <= g.nz; ++k) {
+    const double h = k == g.nz ? 0.5 * g.dz() : g.dz();
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t fw = g.z_face(i, k);
+      s.coef_z_new[fw] = eps_w_[fw] * a_w_[fw] * area_z / h;
+    }
+  }
+  if (s.factorized && s.coef_x_new == s.coef_x && s.coef_z_new == s.coef_z) return true;
+
+  double* value = s.matrix.valuePtr();
+  std::fill(value, value + s.matrix.nonZeros(), 0.0);
+  for (int k = 0; k < g.nz; ++k) {
+    for (int i = 1; i < g.nx; ++i) {
+      const std::size_t fu = g.x_face(i, k);
+      const double t = s.coef_x_new[fu];
+      value[s.diag[s.row[g.cell(i - 1, k)]]] += t;
+      value[s.diag[s.row[g.cell(i, k)]]] += t;
+      value[s.x_off[fu]] -= t;
+    }
+  }
+  for (int k = 1; k <= g.nz; ++k) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t fw = g.z_face(i, k);
+      const double t = s.coef_z_new[fw];
+      value[s.diag[s.row[g.cell(i, k - 1)]]] += t;
+      if (k == g.nz) continue;  // outlet: Dirichlet φ = 0 at the face
+      value[s.diag[s.row[g.cell(i, k)]]] += t;
+      value[s.z_off[fw]] -= t;
+    }
+  }
+  s.ldlt.factorize(s.matrix);
+  s.factorized = s.ldlt.info() == Eigen::Success;
+  std::swap(s.coef_x, s.coef_x_new);
+  std::swap(s.coef_z, s.coef_z_new);
+  return s.factorized;
+}
+
+void GasSolver::pressure_rhs(double dt) {
+  const GasGrid& g = grid_;
+  PressureSystem& s = *system_;
+  const double area_x = g.dz() * g.thickness, area_z = g.dx() * g.thickness;
+  const double volume_rate = g.cell_volume() / dt;
+  for (int k = 0; k < g.nz; ++k) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = g.cell(i, k);
+      const std::size_t w0 = g.x_face(i, k), e0 = g.x_face(i + 1, k);
+      const std::size_t s0 = g.z_face(i, k), n0 = g.z_face(i, k + 1);
+      const double out = (eps_u_[e0] * u_star_[e0] - eps_u_[w0] * u_star_[w0]) * area_x +
+                         (eps_w_[n0] * w_star_[n0] - eps_w_[s0] * w_star_[s0]) * area_z;
+      s.rhs[s.row[c]] = -(out + (eps_[c] - eps_old_[c]) * volume_rate);
+    }
+  }
+}
+
+void GasSolver::correct(GasField& f) const {
+  const GasGrid& g = grid_;
+  const PressureSystem& s = *system_;
+  const auto phi = [&](int i, int k) { return s.phi[s.row[g.cell(i, k)]]; };
+  const double dx = g.dx(), dz = g.dz();
+  for (int k = 0; k < g.nz; ++k) {
+    f.u[g.x_face(0, k)] = 0.0;
+    f.u[g.x_face(g.nx, k)] = 0.0;
+    for (int i = 1; i < g.nx; ++i) {
+      const std::size_t fu = g.x_face(i, k);
+      f.u[fu] = u_star_[fu] - a_u_[fu] * (phi(i, k) - phi(i - 1, k)) / dx;
+    }
+  }
+  for (int i = 0; i < g.nx; ++i) f.w[g.z_face(i, 0)] = w_star_[g.z_face(i, 0)];
+  for (int k = 1; k <= g.nz; ++k) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t fw = g.z_face(i, k);
+      const double grad =
+          k == g.nz ? (0.0 - phi(i, k - 1)) / (0.5 * dz) : (phi(i, k) - phi(i, k - 1)) / dz;
+      f.w[fw] = w_star_[fw] - a_w_[fw] * grad;
+    }
+  }
+  for (std::size_t c = 0; c < g.cells(); ++c) f.pressure[c] += s.phi[s.row[c]];
+}
+
+Status GasSolver::step(GasField& field, const MomentumExchange& exchange, double dt) {
+  const GasGrid& g = grid_;
+  if (!system_) {
+    return Error{"gas grid must have at least one cell in x and z, got " + std::to_string(g.nx) +
+                 " x " + std::to_string(g.nz)};
+  }
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    return Error{"gas time step must be positive and finite, got " + params::format_number(dt)};
+  }
+  if (!same_grid(field.grid, g) || field.u.size() != g.x_faces() || field.w.size() != g.z_faces() ||
+      field.pressure.size() != g.cells() || field.voidage.size() != g.cells() ||
+      field.voidage_old.size() != g.cells()) {
+    return Error{"gas field does not match the solver's grid of " + std::to_string(g.nx) + " x " +
+                 std::to_string(g.nz) + " cells"};
+  }
+  const bool particles = !exchange.coefficient.empty();
+  if (particles && (exchange.coefficient.size() != g.cells() ||
+                    exchange.particle_momentum_x.size() != g.cells() ||
+                    exchange.particle_momentum_z.size() != g.cells())) {
+    return Error{"momentum exchange must have one value per gas cell (" +
+                 std::to_string(g.cells()) + "), got " +
+                 std::to_string(exchange.coefficient.size())};
+  }
+  face_coefficients(field, exchange);
+  predict_u(field, dt);
+  predict_w(field, dt);
+  if (!assemble_and_factorize()) {
+    return Error{
+        "gas pressure matrix is not positive definite (non-finite voidage, drag or "
+        "time step?)"};
+  }
+  pressure_rhs(dt);
+  PressureSystem& s = *system_;
+  s.phi = s.ldlt.solve(s.rhs);
+  if (!s.phi.allFinite()) return Error{"gas pressure correction is not finite"};
+  correct(field);
+  return {};
+}
+
+}  // namespace hotbed::gas

@@ -1,0 +1,119 @@
+#pragma once
+// The gas-phase solver (PHYSICS.md §3): volume-averaged incompressible flow, "model B", on the
+// staggered GasGrid, constant ρ and μ (gas_properties.h).
+//
+//   ε ρ (∂u/∂t + u·∇u) = −∇p − K (u − V̄) + ∇·(ε μ ∇u) + ε ρ g        momentum [N/m³]
+//   ∂ε/∂t + ∇·(ε u) = 0                                                continuity [1/s]
+//
+// u [m/s] is the interstitial velocity, p [Pa] the absolute pressure, ε the voidage clamped below
+// at ε_floor (the clamp applies in this solver only), K [kg/(m³ s)] and K V̄ the particles' drag
+// per cell from MomentumExchange, g [m/s²] (x and z used). Expanding the conservative model-B
+// form ∂(ερu)/∂t + ∇·(ερuu) = ερ(∂u/∂t + u·∇u) + ρu(∂ε/∂t + ∇·(εu)), the last bracket vanishes
+// by continuity, so this non-conservative form is the model-B equation of PHYSICS.md §3. The
+// viscous stress is modelled as ε μ ∇u (the ∇uᵀ part and bulk viscosity are dropped).
+//
+// One step of Δt (first order in time, incremental pressure projection):
+//   1. faces: ε_f, K_f, (K V̄)_f = the mean of the two neighbouring cells (one cell at the
+//      inlet and outlet faces), ε taken from the clamped cell values.
+//   2. predictor, advection (hybrid: central where the cell Péclet number |u| h/ν ≤ 2, else
+//      first-order upwind) and viscous terms (central, second order) explicit, old pressure
+//      gradient explicit, drag implicit pointwise:
+//        u* = (ε_f ρ uⁿ/Δt − ε_f ρ uⁿ·∇uⁿ + ∇·(ε μ ∇uⁿ) − ∇pⁿ + ε_f ρ g + (K V̄)_f)
+//             / (ε_f ρ/Δt + K_f)
+//   3. correction u = u* − a_f ∇φ, a_f = Δt/(ε_f ρ + K_f Δt), p ← p + φ, with φ from
+//        Σ_f ε_f a_f A_f ∂φ/∂n = Σ_f ε_f u*·n A_f + (εⁿ⁺¹ − εⁿ) V_c/Δt     in every cell,
+//      so that Σ_f ε_f u·n A_f + (εⁿ⁺¹ − εⁿ) V_c/Δt = 0 holds per cell to solver round-off.
+//      The matrix is SPD (5-point, Dirichlet at the outlet); it is factorised by sparse LDLᵀ
+//      (Eigen SimplicialLDLT, cells numbered along the shorter grid direction, pattern analysed
+//      once, refactorised only when the coefficients change).
+// Boundaries:
+//   side walls (x-faces i = 0, nx)  u = 0; w ghost −w (no-slip) or +w (free-slip)
+//   inlet (z-face k = 0)            w = U/ε_f (superficial velocity U exactly), u = 0 at z = 0
+//   outlet (z-face k = nz)          p = p_out at the face (φ = 0, half a cell above the top
+//                                   centres); ∂/∂z = 0 for advection and diffusion of u and w
+// The y direction is one cell and the front and back plates exert no friction on the gas: a
+// modelling choice (their Hele-Shaw friction 12 μ u/t² [N/m³] for a gap t is left out).
+//
+// Stability: explicit advection and diffusion limit Δt (gas_step_limits.h); the implicit drag
+// does not. Validity: low-Mach, isothermal properties, laminar (no turbulence model).
+
+#include <memory>
+#include <vector>
+
+#include "hotbed/core/error.h"
+#include "hotbed/core/vec3.h"
+#include "hotbed/gas/gas_field.h"
+#include "hotbed/gas/gas_grid.h"
+#include "hotbed/gas/gas_pressure_drop.h"
+#include "hotbed/gas/gas_properties.h"
+#include "hotbed/gas/gas_step_limits.h"
+#include "hotbed/params/case_params.h"
+
+namespace hotbed::gas {
+
+/// Boundary conditions and limits of the gas solver (SI).
+struct GasSolverSettings {
+  double inlet_superficial_velocity = 0.75;  ///< U [m/s] through the distributor
+  double outlet_pressure = 101325.0;         ///< p_out [Pa] at the top face
+  Vec3 gravity{0.0, 0.0, -9.81};             ///< g [m/s²]; x and z used
+  params::SideWallCondition side_walls = params::SideWallCondition::kNoSlip;
+  double voidage_floor = 0.3;   ///< ε_floor [-], ε is clamped below at it in the solver
+  double temperature = 368.15;  ///< gas temperature of initial_field() [K]
+};
+
+/// Advances a GasField by one gas step; see the file comment. Holds only scratch storage and the
+/// factorised pressure matrix, so one solver serves any field on its grid. Move-only.
+class GasSolver {
+ public:
+  /// The case's grid (geometry and gas.cells_*), gas_properties(gas), U, p_out, side walls,
+  /// voidage floor, gravity (zero when gravity.enabled is false) and gas.initial_temperature.
+  explicit GasSolver(const params::CaseParams& params);
+  GasSolver(const GasGrid& grid, const GasProperties& properties,
+            const GasSolverSettings& settings);
+  ~GasSolver();
+  GasSolver(GasSolver&&) noexcept;
+  GasSolver& operator=(GasSolver&&) noexcept;
+
+  /// Gas with ε = 1, u = 0, w = U on every z-face and the hydrostatic pressure of the gas,
+  /// p = p_out − ρ g_z (H − z) at the cell centres.
+  GasField initial_field() const;
+
+  /// Advances `field` by `dt` [s]: u, w and pressure change. The caller sets field.voidage (ε of
+  /// the new time) and field.voidage_old (ε of the previous step); `exchange` holds K and K V̄
+  /// per cell (empty vectors: no particles). Errors (grid or sizes that do not match, dt not
+  /// positive, a pressure matrix that cannot be factorised) leave `field` unchanged. All scratch
+  /// and the factorisation's storage are sized at construction: no heap allocation per step
+  /// (Eigen's factorize() builds one unused temporary that GCC elides at -O2).
+  Status step(GasField& field, const MomentumExchange& exchange, double dt);
+
+  /// ΔP [Pa] net of the gas head, with this solver's gravity and outlet pressure.
+  double pressure_drop(const GasField& field) const;
+
+  const GasGrid& grid() const { return grid_; }
+  const GasProperties& properties() const { return properties_; }
+  const GasSolverSettings& settings() const { return settings_; }
+
+ private:
+  struct PressureSystem;
+
+  void face_coefficients(const GasField& field, const MomentumExchange& exchange);
+  void predict_u(const GasField& field, double dt);
+  void predict_w(const GasField& field, double dt);
+  bool assemble_and_factorize();
+  void pressure_rhs(double dt);
+  void correct(GasField& field) const;
+
+  GasGrid grid_;
+  GasProperties properties_;
+  GasSolverSettings settings_;
+
+  // Scratch, sized once: clamped cell ε (new, old); face ε, K and K V̄; ε at the cell corners.
+  std::vector<double> eps_, eps_old_;
+  std::vector<double> eps_u_, k_u_, kv_u_, eps_w_, k_w_, kv_w_;
+  std::vector<double> eps_corner_;
+  std::vector<double> u_star_, w_star_;
+  std::vector<double> a_u_, a_w_;  // a_f = Δt/(ε_f ρ + K_f Δt) [m³ s/kg]
+  std::unique_ptr<PressureSystem> system_;
+};
+
+}  // namespace hotbed::gas
