@@ -55,6 +55,8 @@ set_tests_properties(service.server_process PROPERTIES LABELS service TIMEOUT 60
 # The settling bed uses both cores for a minute; beside other tests its OpenMP barriers wait
 # for a descheduled thread at every step, so it runs alone.
 set_tests_properties(physics.settling_bed_height PROPERTIES RUN_SERIAL TRUE)
+# Likewise the fluidized reference bed (about two minutes on two threads).
+set_tests_properties(physics.fluidized_bed_pressure_drop PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
 
 # The Python client package against a real server: the stubs come from the build tree
 # (hotbed_python_stubs, part of ALL), the package from the source tree.

@@ -210,16 +210,37 @@ TEST(DragCoupling, ForceOnALoneSphereInUpflow) {
   gas::GasField f(g, 101325.0, 383.15);  // ε = 1 (the sphere is not deposited here)
   std::fill(f.w.begin(), f.w.end(), 1.0);
   DragCoupling c(g, kRho, kMu, params::DragModel::kGidaspow, 0.3);
-  c.add_drag(f, p, 1.0);
+  c.freeze(f, p);
+  c.add_drag(p, 1e-6);
   // f = 0.75 C_D ρ |s|/d · V_p · s = 5.576512e-7 N upward (≈ ½ C_D ρ A s²).
   EXPECT_NEAR(rel(p.force[0].z(), 5.576512029209425e-07), 0.0, 1e-12);
   EXPECT_EQ(p.force[0].x(), 0.0);
   EXPECT_GT(p.force[0].z(), 0.0) << "gas rising past a sphere at rest pushes it up";
+  EXPECT_EQ(p.gas_velocity[0], Vec3(0.0, 0.0, 1.0));
   // A sphere rising faster than the gas is held back.
   p.velocity[0] = Vec3(0, 0, 3.0);
   zero_forces(p);
-  c.add_drag(f, p, 1.0);
+  c.freeze(f, p);
+  c.add_drag(p, 1e-6);
   EXPECT_LT(p.force[0].z(), 0.0);
+}
+
+TEST(DragCoupling, SubStepsUseTheFrozenCoefficientWithTheCurrentVelocity) {
+  const gas::GasGrid g;
+  particles::ParticleStore p = random_bed(3, 500);
+  const gas::GasField f = uniform_gas(g, p, 0.1, 0.9);
+  DragCoupling c(g, kRho, kMu, params::DragModel::kHuilinGidaspow, 0.3);
+  c.freeze(f, p);
+  const std::vector<double> frozen = p.drag_coefficient;
+  for (auto& v : p.velocity) v = 0.5 * v + Vec3(0.0, 0.0, 0.2);  // the spheres moved on
+  zero_forces(p);
+  c.add_drag(p, 1e-6);
+  EXPECT_EQ(p.drag_coefficient, frozen) << "a sub-step does not re-evaluate the drag law";
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_GT(frozen[i], 0.0);
+    const Vec3 expected = frozen[i] * (Vec3(0.1, 0.0, 0.9) - p.velocity[i]);
+    EXPECT_LT((p.force[i] - expected).norm(), 1e-15 * expected.norm() + 1e-30) << i;
+  }
 }
 
 TEST(DragCoupling, AgglomerateMembersFeelDragWithTheirOwnVelocity) {
@@ -230,7 +251,8 @@ TEST(DragCoupling, AgglomerateMembersFeelDragWithTheirOwnVelocity) {
   p.body[1] = 0;  // a member: its velocity in the store is already V + ω × d_k
   const gas::GasField f = uniform_gas(g, p, 0.0, 0.8);
   DragCoupling c(g, kRho, kMu, params::DragModel::kHuilinGidaspow, 0.3);
-  c.add_drag(f, p, 1.0);
+  c.freeze(f, p);
+  c.add_drag(p, 1e-6);
   EXPECT_EQ(p.force[0], p.force[1]);
   EXPECT_GT(p.force[0].norm(), 0.0);
 }
@@ -255,11 +277,10 @@ TEST(DragCoupling, FixedBedInOneCell) {
   const Vec3 slip = Vec3(0.1, 0.0, 0.6) - v;
   for (auto model : {params::DragModel::kGidaspow, params::DragModel::kHuilinGidaspow}) {
     DragCoupling c(g, kRho, kMu, model, 0.3);
-    zero_forces(p);
-    c.add_drag(f, p, 1.0);
+    c.freeze(f, p);
     const Vec3 expected =
         drag_model_entry(model).beta(eps, slip.norm(), kD, kRho, kMu) * slip * g.cell_volume();
-    EXPECT_LT((c.total_drag_last_step() - expected).norm() / expected.norm(), 1e-13);
+    EXPECT_LT((c.total_drag(p) - expected).norm() / expected.norm(), 1e-13);
   }
 }
 
@@ -275,94 +296,51 @@ TEST(DragCoupling, ReactionOnTheGasIsEqualAndOpposite) {
     EXPECT_EQ(*hi, 1.0);
     DragCoupling c(g, kRho, kMu, model, 0.3);
     ASSERT_TRUE(c.compatible(f));
-    c.add_drag(f, p, 1.0);
+    c.freeze(f, p);
+    const Vec3 total = c.total_drag(p);
+    c.add_drag(p, 2e-6);
     Vec3 on_particles = Vec3::Zero();
     for (const auto& fi : p.force) on_particles += fi;
-    EXPECT_LT((on_particles - c.total_drag_last_step()).norm(), 1e-12 * on_particles.norm());
-    const gas::MomentumExchange e = c.take_exchange();
+    EXPECT_LT((on_particles - total).norm(), 1e-12 * on_particles.norm());
+    const gas::MomentumExchange e = c.exchange(p, 2e-6);
     double gx = 0.0, gz = 0.0;  // Σ_c V_c K_c (U − V̄_c): what the gas loses
     for (std::size_t cell = 0; cell < g.cells(); ++cell) {
       gx += g.cell_volume() * (e.coefficient[cell] * u - e.particle_momentum_x[cell]);
       gz += g.cell_volume() * (e.coefficient[cell] * w - e.particle_momentum_z[cell]);
     }
-    const Vec3 total = c.total_drag_last_step();
     EXPECT_GT(total.z(), 0.0);
     EXPECT_NEAR(gx / total.x(), 1.0, 1e-10);
     EXPECT_NEAR(gz / total.z(), 1.0, 1e-10);
   }
 }
 
-TEST(DragCoupling, TakeExchangeIsTheWeightedTimeAverage) {
+TEST(DragCoupling, ExchangeTakesTheSubStepMeanVelocity) {
   const gas::GasGrid g;
   particles::ParticleStore a = random_bed(21, 2000);
-  particles::ParticleStore b = a;
-  for (auto& v : b.velocity) v = -0.5 * v + Vec3(0.0, 0.0, 0.05);
-  const gas::GasField fa = uniform_gas(g, a, 0.0, 0.9);
-  const gas::GasField fb = uniform_gas(g, b, 0.1, 0.4);
+  const gas::GasField f = uniform_gas(g, a, 0.0, 0.9);
   DragCoupling c(g, kRho, kMu, params::DragModel::kHuilinGidaspow, 0.3);
-  const gas::MomentumExchange ea = c.exchange_now(fa, a);
-  const gas::MomentumExchange eb = c.exchange_now(fb, b);
-  const double wa = 1e-7, wb = 3e-7;
-  c.add_drag(fa, a, wa);
-  c.add_drag(fb, b, wb);
-  EXPECT_DOUBLE_EQ(c.accumulator().weight, wa + wb);
-  const gas::MomentumExchange avg = c.take_exchange();
-  const double kmax = *std::max_element(ea.coefficient.begin(), ea.coefficient.end());
+  c.freeze(f, a);
+  particles::ParticleStore mean = a;  // the velocities the exchange must average to
+  const double dt1 = 1e-7, dt2 = 3e-7;
+  const std::vector<Vec3> v1 = a.velocity;
+  c.add_drag(a, dt1);
+  for (auto& v : a.velocity) v = -0.5 * v + Vec3(0.0, 0.0, 0.05);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    mean.velocity[i] = (dt1 * v1[i] + dt2 * a.velocity[i]) / (dt1 + dt2);
+  c.add_drag(a, dt2);
+  const gas::MomentumExchange averaged = c.exchange(a, dt1 + dt2);
+  const gas::MomentumExchange expected = c.exchange(mean, 0.0);  // current velocities
+  const double kmax = *std::max_element(expected.coefficient.begin(), expected.coefficient.end());
   ASSERT_GT(kmax, 0.0);
   for (std::size_t cell = 0; cell < g.cells(); ++cell) {
-    const auto mean = [&](double x, double y) { return (wa * x + wb * y) / (wa + wb); };
-    EXPECT_NEAR(avg.coefficient[cell], mean(ea.coefficient[cell], eb.coefficient[cell]),
+    EXPECT_EQ(averaged.coefficient[cell], expected.coefficient[cell]);
+    EXPECT_NEAR(averaged.particle_momentum_x[cell], expected.particle_momentum_x[cell],
                 1e-12 * kmax);
-    EXPECT_NEAR(avg.particle_momentum_x[cell],
-                mean(ea.particle_momentum_x[cell], eb.particle_momentum_x[cell]), 1e-12 * kmax);
-    EXPECT_NEAR(avg.particle_momentum_z[cell],
-                mean(ea.particle_momentum_z[cell], eb.particle_momentum_z[cell]), 1e-12 * kmax);
+    EXPECT_NEAR(averaged.particle_momentum_z[cell], expected.particle_momentum_z[cell],
+                1e-12 * kmax);
   }
-  // The take resets: nothing accumulated, zeros returned.
-  EXPECT_EQ(c.accumulator().weight, 0.0);
-  const gas::MomentumExchange empty = c.take_exchange();
-  for (std::size_t cell = 0; cell < g.cells(); ++cell) EXPECT_EQ(empty.coefficient[cell], 0.0);
-}
-
-TEST(DragCoupling, ExchangeNowMatchesOneSubStepAndLeavesForcesAlone) {
-  const gas::GasGrid g;
-  particles::ParticleStore p = random_bed(5, 1500);
-  const gas::GasField f = uniform_gas(g, p, 0.05, 0.75);
-  DragCoupling c(g, kRho, kMu, params::DragModel::kGidaspow, 0.3);
-  const gas::MomentumExchange now = c.exchange_now(f, p);
-  for (const auto& fi : p.force) EXPECT_EQ(fi, Vec3::Zero());
-  EXPECT_EQ(c.accumulator().weight, 0.0);
-  c.add_drag(f, p, 1.0);
-  const gas::MomentumExchange taken = c.take_exchange();
-  EXPECT_EQ(now.coefficient, taken.coefficient);
-  EXPECT_EQ(now.particle_momentum_x, taken.particle_momentum_x);
-  EXPECT_EQ(now.particle_momentum_z, taken.particle_momentum_z);
-}
-
-TEST(DragCoupling, AccumulatorRoundTripIsBitForBit) {
-  const gas::GasGrid g;
-  particles::ParticleStore p = random_bed(9, 1500);
-  const gas::GasField f = uniform_gas(g, p, 0.0, 0.75);
-  DragCoupling a(g, kRho, kMu, params::DragModel::kHuilinGidaspow, 0.3);
-  a.add_drag(f, p, 5e-7);
-  a.add_drag(f, p, 2.5e-7);
-  DragCoupling b(g, kRho, kMu, params::DragModel::kHuilinGidaspow, 0.3);
-  ASSERT_TRUE(b.set_accumulator(a.accumulator()).ok());
-  a.add_drag(f, p, 5e-7);
-  b.add_drag(f, p, 5e-7);
-  const gas::MomentumExchange ea = a.take_exchange(), eb = b.take_exchange();
-  EXPECT_EQ(ea.coefficient, eb.coefficient);
-  EXPECT_EQ(ea.particle_momentum_x, eb.particle_momentum_x);
-  EXPECT_EQ(ea.particle_momentum_z, eb.particle_momentum_z);
-
-  DragAccumulator bad = a.accumulator();
-  bad.kvz.pop_back();
-  const Status s = b.set_accumulator(bad);
-  EXPECT_FALSE(s.ok());
-  EXPECT_NE(s.error().message.find("1599"), std::string::npos) << s.error().message;
-  bad = a.accumulator();
-  bad.weight = -1.0;
-  EXPECT_FALSE(b.set_accumulator(bad).ok());
+  c.freeze(f, a);  // a new CFD step starts a new sum
+  for (const Vec3& sum : a.velocity_sum) EXPECT_EQ(sum, Vec3::Zero());
 }
 
 TEST(DragCoupling, ResultsDoNotDependOnTheThreadCount) {
@@ -371,19 +349,19 @@ TEST(DragCoupling, ResultsDoNotDependOnTheThreadCount) {
   particles::ParticleStore p1 = random_bed(33, 3000);
   particles::ParticleStore p2 = p1;
   const gas::GasField f = uniform_gas(g, p1, 0.02, 0.7);
-  DragCoupling c1(g, kRho, kMu, params::DragModel::kGidaspow, 0.3);
-  DragCoupling c2(g, kRho, kMu, params::DragModel::kGidaspow, 0.3);
+  DragCoupling c(g, kRho, kMu, params::DragModel::kGidaspow, 0.3);
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
-  c1.add_drag(f, p1, 1e-7);
+  c.freeze(f, p1);
+  c.add_drag(p1, 1e-7);
   omp_set_num_threads(std::max(2, threads));
-  c2.add_drag(f, p2, 1e-7);
+  c.freeze(f, p2);
+  c.add_drag(p2, 1e-7);
   omp_set_num_threads(threads);
   EXPECT_EQ(p1.force, p2.force);
-  EXPECT_EQ(c1.total_drag_last_step(), c2.total_drag_last_step());
-  EXPECT_EQ(c1.accumulator().k, c2.accumulator().k);
-  EXPECT_EQ(c1.accumulator().kvx, c2.accumulator().kvx);
-  EXPECT_EQ(c1.accumulator().kvz, c2.accumulator().kvz);
+  EXPECT_EQ(p1.drag_coefficient, p2.drag_coefficient);
+  EXPECT_EQ(c.exchange(p1, 1e-7).coefficient, c.exchange(p2, 1e-7).coefficient);
+  EXPECT_EQ(c.exchange(p1, 1e-7).particle_momentum_z, c.exchange(p2, 1e-7).particle_momentum_z);
 #else
   GTEST_SKIP() << "built without OpenMP";
 #endif

@@ -29,7 +29,7 @@ TEST(ParticleStore, ListsEveryFieldOnce) {
     names.emplace_back(name);
     EXPECT_EQ(span.size(), 3u) << name;
   });
-  EXPECT_EQ(names.size(), 12u);
+  EXPECT_EQ(names.size(), 15u);
 }
 
 TEST(ParticleStore, PermuteMovesEveryFieldAndKeepsIds) {

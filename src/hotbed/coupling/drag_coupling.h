@@ -1,27 +1,32 @@
 #pragma once
 // Two-way drag coupling between the spheres and the gas grid (PHYSICS.md §3, §6).
 //
-// Each DEM sub-step, with the gas frozen at its last solution, for every sphere i (free or a
+// At each CFD step, once the gas is solved, freeze() evaluates for every sphere i (free or a
 // member of an agglomerate, with its own velocity V_i = V + ω × d_k kept in the store):
 //   U_i = gas velocity at x_i (bilinear from the faces),  ε_i = Σ_c w_ic ε_c  (CIC weights),
 //   ε clamped to [voidage_floor, 1] (drag_model.h),  γ_i = β_i/(1−ε_i)  (cancelled form),
-//   f_i = γ_i V_p,i (U_i − V_i)  added to force[i]                                   [N]
-// and the reaction for the gas is accumulated per cell c with the same weights w_ic:
-//   K_c  += Σ_i w_ic γ_i V_p,i / V_c · Δw               [kg/(m³ s)]
-//   KV_c += Σ_i w_ic γ_i V_p,i V_i / V_c · Δw           (x and z)   [kg/(m² s²)]
-// Δw the sub-step's weight (its Δt). take_exchange() returns Σ Δw (·)/Σ Δw, the time average
-// since the last take, for the implicit gas predictor F_c = K_c (u − V̄_c), V̄_c = KV_c/K_c.
-// Momentum: Σ_c V_c (K_c U − KV_c) = Σ_i f_i for a uniform gas velocity U (equal and opposite).
+//   c_i = γ_i V_p,i                                    the drag coefficient  [kg/s]
+// and keeps U_i and c_i in the particle store. Each DEM sub-step of that CFD step then adds
+//   f_i = c_i (U_i − V_i)                                                     [N]
+// with the sphere's current velocity (so the drag relaxes the slip without the DEM step having
+// to resolve the drag time m/c), and sums V_i Δt for the reaction. At the next CFD step the gas
+// receives, per cell c with the same weights w_ic,
+//   K_c  = Σ_i w_ic c_i / V_c                            [kg/(m³ s)]
+//   KV_c = Σ_i w_ic c_i V̄_i / V_c,  V̄_i = Σ V_i Δt / T  (x and z)   [kg/(m² s²)]
+// for the implicit gas predictor F_c = K_c (u − V̄_c): the reaction to the drag the spheres
+// felt, averaged over the sub-steps. Holding c_i and U_i for one CFD step (1e-4 s, while a
+// sphere moves a few % of a cell and its slip changes little) is the usual CFD-DEM practice;
+// it also keeps the per-sub-step work to a multiply-add per sphere.
 // The y component of f_i (the gas has no y velocity; U_y = 0) damps motion across the
 // thickness; its reaction goes to the front and back plates, the 2-D gas has no y momentum.
 //
-// Determinism: the per-sphere part runs in parallel (each sphere writes only its own
-// entries); the cell sums then run serially in store order, so results do not depend on the
-// number of threads or their schedule. The accumulators are state a restart must restore.
+// The frozen values live in ParticleStore (drag_coefficient, gas_velocity, velocity_sum), so
+// they move with the spheres when the engine reorders them and are part of the checkpoint.
+// Determinism: per-sphere loops run in parallel (each writes its own entries); the cell sums
+// run serially in store order.
 
 #include <vector>
 
-#include "hotbed/core/error.h"
 #include "hotbed/core/vec3.h"
 #include "hotbed/coupling/drag_model.h"
 #include "hotbed/coupling/voidage_deposition.h"
@@ -32,14 +37,6 @@
 
 namespace hotbed::coupling {
 
-/// The time-weighted sums of the exchange since the last take (checkpointed for restarts).
-struct DragAccumulator {
-  std::vector<double> k;    ///< Σ Δw K_c per cell [kg/(m³ s) · weight]
-  std::vector<double> kvx;  ///< Σ Δw (K V̄_x)_c per cell [kg/(m² s²) · weight]
-  std::vector<double> kvz;  ///< Σ Δw (K V̄_z)_c per cell [kg/(m² s²) · weight]
-  double weight = 0.0;      ///< Σ Δw [s, or whatever unit the caller weights in]
-};
-
 class DragCoupling {
  public:
   /// Coupling on `grid` for gas density ρ_g [kg/m³], viscosity μ_g [Pa s], the drag law
@@ -48,55 +45,31 @@ class DragCoupling {
                params::DragModel model, double voidage_floor);
 
   /// True if `gas` lives on this coupling's grid with all field sizes right (a precondition
-  /// of add_drag and exchange_now).
+  /// of freeze).
   bool compatible(const gas::GasField& gas) const;
 
-  /// One DEM sub-step: adds the drag of `frozen_gas` to p.force of every sphere and
-  /// accumulates the gas reaction with weight `dt_weight` (> 0, typically the DEM Δt [s]).
-  void add_drag(const gas::GasField& frozen_gas, particles::ParticleStore& p, double dt_weight);
+  /// Evaluates U_i and c_i of every sphere in `gas` (with the spheres' current velocities) into
+  /// p.gas_velocity and p.drag_coefficient, and clears p.velocity_sum.
+  void freeze(const gas::GasField& gas, particles::ParticleStore& p) const;
 
-  /// The exchange averaged over the sub-steps since the last take (weights dt_weight); zeros
-  /// if none. Resets the accumulators.
-  gas::MomentumExchange take_exchange();
+  /// One DEM sub-step of `dt` [s]: adds f_i = c_i (U_i − V_i) to p.force and V_i dt to
+  /// p.velocity_sum.
+  void add_drag(particles::ParticleStore& p, double dt) const;
 
-  /// Clears the accumulators (and the last-step total).
-  void reset();
+  /// The exchange for the gas: K and K V̄ from the frozen c_i, with V̄_i = velocity_sum/`interval`
+  /// [s]; `interval` 0 (no sub-step since the freeze) takes the current velocities instead.
+  gas::MomentumExchange exchange(const particles::ParticleStore& p, double interval) const;
 
-  /// The exchange of the current state in one shot (for the first gas step); forces and
-  /// accumulators untouched.
-  gas::MomentumExchange exchange_now(const gas::GasField& gas,
-                                     const particles::ParticleStore& p) const;
-
-  /// Σ_i f_i [N] of the last add_drag (x, y, z).
-  Vec3 total_drag_last_step() const { return total_drag_last_step_; }
-
-  /// The accumulated sums, for checkpoints.
-  const DragAccumulator& accumulator() const { return acc_; }
-
-  /// Restores sums saved from accumulator(); refuses vectors of the wrong size or a negative
-  /// or non-finite weight.
-  Status set_accumulator(DragAccumulator acc);
+  /// Σ_i c_i (U_i − V_i) [N] with the current velocities (x, y, z): what add_drag adds.
+  Vec3 total_drag(const particles::ParticleStore& p) const;
 
   const gas::GasGrid& grid() const { return grid_; }
   const DragParams& params() const { return params_; }
 
  private:
-  /// Per-sphere result of the parallel part.
-  struct SphereDrag {
-    CellWeights weights;
-    double coefficient;  ///< γ V_p / V_c [kg/(m³ s) · m³/m³]
-    Vec3 force;          ///< f [N]
-  };
-
-  void compute_sphere_drag(const gas::GasField& gas, const particles::ParticleStore& p,
-                           std::vector<SphereDrag>& out) const;
-
   gas::GasGrid grid_;
   DragParams params_;
   DragKernel gamma_kernel_;
-  DragAccumulator acc_;
-  Vec3 total_drag_last_step_ = Vec3::Zero();
-  std::vector<SphereDrag> scratch_;
 };
 
 }  // namespace hotbed::coupling

@@ -21,6 +21,9 @@ std::size_t ParticleStore::add(const Vec3& x, const Vec3& v, const Vec3& w, doub
   material.push_back(material_index);
   body.push_back(-1);
   id.push_back(static_cast<std::int32_t>(id.size()));
+  gas_velocity.push_back(Vec3::Zero());
+  velocity_sum.push_back(Vec3::Zero());
+  drag_coefficient.push_back(0.0);
   return radius.size() - 1;
 }
 
@@ -36,6 +39,9 @@ void ParticleStore::resize(std::size_t n) {
   temperature.resize(n, 0.0);
   material.resize(n, 0);
   body.resize(n, -1);
+  gas_velocity.resize(n, Vec3::Zero());
+  velocity_sum.resize(n, Vec3::Zero());
+  drag_coefficient.resize(n, 0.0);
   const std::size_t old = id.size();
   id.resize(n);
   for (std::size_t i = old; i < n; ++i) id[i] = static_cast<std::int32_t>(i);

@@ -7,7 +7,9 @@
 // Fields (SI): id, position x [m], velocity v [m/s], angular velocity ω [rad/s], force [N],
 // torque [N m] about the sphere centre, radius [m], mass [kg], moment of inertia
 // I = (2/5) m r² [kg m²], temperature [K], material index, body (−1: free sphere, else the
-// index of its rigid agglomerate in BodyStore).
+// index of its rigid agglomerate in BodyStore). With gas, the drag of the current CFD step
+// (coupling/drag_coupling.h): drag_coefficient c [kg/s], gas_velocity U at the sphere [m/s] and
+// velocity_sum Σ v Δt over the step's DEM sub-steps [m].
 
 #include <cstddef>
 #include <cstdint>
@@ -32,6 +34,9 @@ class ParticleStore {
   std::vector<std::int32_t> material;
   std::vector<std::int32_t> body;
   std::vector<std::int32_t> id;
+  std::vector<Vec3> gas_velocity;
+  std::vector<Vec3> velocity_sum;
+  std::vector<double> drag_coefficient;
 
   std::size_t size() const { return radius.size(); }
 
@@ -48,10 +53,13 @@ class ParticleStore {
     visit("angular_velocity", std::span<Vec3>(angular_velocity));
     visit("force", std::span<Vec3>(force));
     visit("torque", std::span<Vec3>(torque));
+    visit("gas_velocity", std::span<Vec3>(gas_velocity));
+    visit("velocity_sum", std::span<Vec3>(velocity_sum));
     visit("radius", std::span<double>(radius));
     visit("mass", std::span<double>(mass));
     visit("inertia", std::span<double>(inertia));
     visit("temperature", std::span<double>(temperature));
+    visit("drag_coefficient", std::span<double>(drag_coefficient));
     visit("material", std::span<std::int32_t>(material));
     visit("body", std::span<std::int32_t>(body));
     visit("id", std::span<std::int32_t>(id));

@@ -71,51 +71,42 @@ Status read_fields(const Hdf5File& file, const std::string& group, Store& store)
   return status;
 }
 
-// The gas field and the drag summed over the current CFD step, when the case has gas.
+// The gas field, when the case has gas (the frozen drag is in the particle store).
 Status write_gas(Hdf5File& f, const SimulationState& state) {
   const gas::GasField& g = state.gas;
   if (g.pressure.empty()) return {};
-  const coupling::DragAccumulator& d = state.drag_sum;
   const auto doubles = [](const std::vector<double>& v) { return std::span<const double>(v); };
   for (const Status& s :
        {f.write("/gas/u", doubles(g.u)), f.write("/gas/w", doubles(g.w)),
         f.write("/gas/pressure", doubles(g.pressure)), f.write("/gas/voidage", doubles(g.voidage)),
         f.write("/gas/voidage_old", doubles(g.voidage_old)),
-        f.write("/gas/temperature", doubles(g.temperature)),
-        f.write("/gas/drag_sum/k", doubles(d.k)), f.write("/gas/drag_sum/kvx", doubles(d.kvx)),
-        f.write("/gas/drag_sum/kvz", doubles(d.kvz))})
+        f.write("/gas/temperature", doubles(g.temperature))})
     if (!s.ok()) return s;
   for (const Status& s : {f.set_attribute("/gas", "nx", static_cast<std::int64_t>(g.grid.nx)),
-                          f.set_attribute("/gas", "nz", static_cast<std::int64_t>(g.grid.nz)),
-                          f.set_attribute("/gas/drag_sum", "weight", d.weight)})
+                          f.set_attribute("/gas", "nz", static_cast<std::int64_t>(g.grid.nz))})
     if (!s.ok()) return s;
   return {};
 }
 
-// Reads what write_gas() wrote into state.gas (whose grid comes from the case) and
-// state.drag_sum; a checkpoint without /gas leaves both empty.
+// Reads what write_gas() wrote into state.gas (whose grid the caller checks against the case);
+// a checkpoint without /gas leaves it empty.
 Status read_gas(const Hdf5File& f, SimulationState& state) {
   if (!f.exists("/gas/pressure")) return {};
   gas::GasField& g = state.gas;
-  coupling::DragAccumulator& d = state.drag_sum;
-  std::vector<double>* targets[] = {&g.u,           &g.w, &g.pressure, &g.voidage, &g.voidage_old,
-                                    &g.temperature, &d.k, &d.kvx,      &d.kvz};
-  const char* names[] = {"u",           "w",          "pressure",     "voidage",     "voidage_old",
-                         "temperature", "drag_sum/k", "drag_sum/kvx", "drag_sum/kvz"};
-  for (int k = 0; k < 9; ++k) {
+  std::vector<double>* targets[] = {&g.u,       &g.w,           &g.pressure,
+                                    &g.voidage, &g.voidage_old, &g.temperature};
+  const char* names[] = {"u", "w", "pressure", "voidage", "voidage_old", "temperature"};
+  for (int k = 0; k < 6; ++k) {
     auto data = f.read<double>(std::string("/gas/") + names[k]);
     if (!data.ok()) return data.error();
     *targets[k] = std::move(*data);
   }
   auto nx = f.read_attribute<std::int64_t>("/gas", "nx");
   auto nz = f.read_attribute<std::int64_t>("/gas", "nz");
-  auto weight = f.read_attribute<double>("/gas/drag_sum", "weight");
-  for (const Error* e : {nx.ok() ? nullptr : &nx.error(), nz.ok() ? nullptr : &nz.error(),
-                         weight.ok() ? nullptr : &weight.error()})
+  for (const Error* e : {nx.ok() ? nullptr : &nx.error(), nz.ok() ? nullptr : &nz.error()})
     if (e) return *e;
   g.grid.nx = static_cast<int>(*nx);
   g.grid.nz = static_cast<int>(*nz);
-  d.weight = *weight;
   return {};
 }
 

@@ -8,8 +8,7 @@
 //   /neighbors/ offsets, neighbors, positions_at_build (the Verlet list as built)
 //   /pairs/     PairHistory fields, aligned with /neighbors/neighbors
 //   /walls/     shear (n·5 × 3), touching
-//   /gas/       with gas: u, w, pressure, voidage, voidage_old, temperature (attrs nx, nz) and
-//               drag_sum/ k, kvx, kvz (attr weight), the drag reaction of the current CFD step
+//   /gas/       with gas: u, w, pressure, voidage, voidage_old, temperature (attrs nx, nz)
 // The file is written beside its final name and renamed, so a crash mid-write leaves the
 // previous checkpoint intact.
 

@@ -159,8 +159,6 @@ Status Runner::start_from_checkpoint() {
                    ": the checkpoint holds no gas field on this case's grid (gas.cells_x " +
                    std::to_string(grid.nx) + ", gas.cells_z " + std::to_string(grid.nz) + ")"};
     state_.gas.grid = grid;
-    if (Status s = gas_->restore(state_); !s.ok())
-      return Error{options_.restart_from.string() + ": " + s.error().message};
   }
   const std::size_t n = state_.particles.size();
   if (DemStepper::threads_for(n, info->threads) != DemStepper::threads_for(n, threads_))
@@ -226,7 +224,7 @@ std::optional<stats::BedStats> Runner::bed_stats() {
 
 Status Runner::advance() {
   if (gas_flows() && (state_.step - schedule_.settle_steps) % schedule_.cfd_every == 0)
-    if (Status s = gas_->gas_step(state_); !s.ok()) return s;
+    if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps); !s.ok()) return s;
   stepper_.step(state_, gas_flows() ? &*gas_ : nullptr);
   return {};
 }
@@ -254,7 +252,6 @@ Status Runner::write_snapshot() {
 }
 
 Status Runner::checkpoint() {
-  if (gas_) gas_->save(state_);
   return write_checkpoint(options_.output_dir / kCheckpointName, state_,
                           CheckpointInfo{options_.case_json, threads_});
 }

@@ -9,7 +9,6 @@
 #include "hotbed/contact/pair_history.h"
 #include "hotbed/contact/walls.h"
 #include "hotbed/core/vec3.h"
-#include "hotbed/coupling/drag_coupling.h"
 #include "hotbed/gas/gas_field.h"
 #include "hotbed/neighbor/verlet_list.h"
 #include "hotbed/particles/particle_store.h"
@@ -28,8 +27,7 @@ struct SimulationState {
   std::int64_t frames_written = 0;          ///< stats frames in results.h5
   std::int64_t snapshots_written = 0;       ///< snapshots in results.h5
   double merge_energy_loss = 0.0;           ///< kinetic energy lost in merges so far [J]
-  gas::GasField gas;                   ///< no cells without gas; solved once settling has ended
-  coupling::DragAccumulator drag_sum;  ///< drag reaction summed over the current CFD step
+  gas::GasField gas;  ///< no cells without gas; solved once settling has ended
 
   explicit SimulationState(const Vec3& lo, const Vec3& hi, double skin) : neighbors(lo, hi, skin) {}
 
