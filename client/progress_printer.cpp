@@ -22,6 +22,26 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
+namespace {
+
+// The fluidization fields of a frame as JSON members (",\"name\":value…"); ΔP and its ratio only
+// once the gas flows (JSON has no NaN).
+std::string bed_json(const stats::FrameStats& f) {
+  if (!f.bed) return "";
+  char text[256];
+  std::string out;
+  if (std::isfinite(f.bed->pressure_drop)) {
+    std::snprintf(text, sizeof text, ",\"pressure_drop_pa\":%.6g,\"pressure_drop_ratio\":%.6g",
+                  f.bed->pressure_drop, f.bed->pressure_drop_ratio);
+    out += text;
+  }
+  std::snprintf(text, sizeof text, ",\"bed_height_m\":%.6g,\"bubble_fraction\":%.6g",
+                f.bed->bed_height, f.bed->bubble_fraction);
+  return out + text;
+}
+
+}  // namespace
+
 ProgressPrinter::ProgressPrinter(bool json, std::FILE* out)
     : json_(json), live_(!json && isatty(fileno(out))), out_(out) {}
 
@@ -34,14 +54,14 @@ void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& 
                  "\"phase\":\"%s\",\"contacts\":%lld,\"wall_contacts\":%lld,"
                  "\"kinetic_energy_j\":%.6g,\"agglomerate_count\":%lld,"
                  "\"particles_in_agglomerates\":%lld,\"largest_agglomerate\":%lld,"
-                 "\"mean_particle_temperature_k\":%.6g,\"particle_steps_per_s\":%.4g}\n",
+                 "\"mean_particle_temperature_k\":%.6g,\"particle_steps_per_s\":%.4g%s}\n",
                  f.time, static_cast<long long>(p.step), static_cast<long long>(p.total_steps),
                  f.phase == 0 ? "SETTLING" : "RUNNING", static_cast<long long>(f.contacts),
                  static_cast<long long>(f.wall_contacts), f.kinetic_energy,
                  static_cast<long long>(f.agglomerate_count),
                  static_cast<long long>(f.particles_in_agglomerates),
                  static_cast<long long>(f.largest_agglomerate), f.mean_particle_temperature,
-                 p.particle_steps_per_second);
+                 p.particle_steps_per_second, bed_json(f).c_str());
     std::fflush(out_);
     return;
   }
@@ -61,6 +81,9 @@ void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& 
                static_cast<long long>(f.contacts), static_cast<long long>(f.agglomerate_count),
                static_cast<long long>(f.largest_agglomerate),
                static_cast<long long>(f.particles_in_agglomerates), f.kinetic_energy);
+  if (f.bed && std::isfinite(f.bed->pressure_drop_ratio))
+    std::fprintf(out_, "  dP/(W/A) %.3f  bubbles %.2f  bed %.4f m", f.bed->pressure_drop_ratio,
+                 f.bed->bubble_fraction, f.bed->bed_height);
   if (live_) {
     std::fprintf(out_, "\033[K");
     line_open_ = true;

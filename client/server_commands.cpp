@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <random>
@@ -67,6 +68,15 @@ void show_frame(ProgressPrinter& printer, const v1::StatsFrame& s) {
   f.largest_agglomerate = s.largest_agglomerate();
   f.mean_particle_temperature = s.mean_particle_temperature_k();
   f.max_particle_temperature = s.max_particle_temperature_k();
+  if (s.has_bed_height_m()) {
+    stats::BedStats bed;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    bed.pressure_drop = s.has_pressure_drop_pa() ? s.pressure_drop_pa() : nan;
+    bed.pressure_drop_ratio = s.has_pressure_drop_ratio() ? s.pressure_drop_ratio() : nan;
+    bed.bed_height = s.bed_height_m();
+    bed.bubble_fraction = s.bubble_fraction();
+    f.bed = bed;
+  }
   sim::Progress p;
   p.step = s.progress().step();
   p.total_steps = s.progress().total_steps();

@@ -12,7 +12,7 @@
 #include "hotbed/io/xdmf.h"
 
 namespace fs = std::filesystem;
-using hotbed::io::particle_xdmf;
+using hotbed::io::results_xdmf;
 using hotbed::io::snapshot_group;
 using hotbed::io::write_text_atomically;
 using hotbed::io::XdmfSnapshot;
@@ -33,7 +33,7 @@ TEST(Xdmf, SnapshotGroupsHaveSixDigits) {
 
 TEST(Xdmf, OneUniformGridPerSnapshotWithParticles) {
   const std::vector<XdmfSnapshot> snapshots{{0, 0.0, 10}, {1, 0.5, 0}, {2, 1.0, 12}};
-  const std::string text = particle_xdmf(snapshots, "results.h5");
+  const std::string text = results_xdmf(snapshots, "results.h5");
   EXPECT_EQ(count(text, "GridType=\"Uniform\""), 2u);
   EXPECT_EQ(count(text, "CollectionType=\"Temporal\""), 1u);
   EXPECT_EQ(count(text, "results.h5:/snapshots/000001/"), 0u);  // empty: left out
@@ -43,10 +43,29 @@ TEST(Xdmf, OneUniformGridPerSnapshotWithParticles) {
   EXPECT_NE(text.find("Dimensions=\"12 3\""), std::string::npos);
 }
 
+TEST(Xdmf, GasFieldsFormASecondCollectionOnARectilinearMesh) {
+  const hotbed::io::XdmfGasGrid grid{4, 8, 0.012, 0.001, 0.024};
+  const std::vector<XdmfSnapshot> snapshots{{0, 0.0, 10, {}}, {1, 0.5, 10, grid}};
+  const std::string text = results_xdmf(snapshots, "results.h5");
+  EXPECT_EQ(count(text, "CollectionType=\"Temporal\""), 2u);
+  EXPECT_EQ(count(text, "TopologyType=\"3DRectMesh\" Dimensions=\"9 2 5\""), 1u);  // z y x nodes
+  EXPECT_EQ(count(text, "results.h5:/snapshots/000001/gas/"), 4u);
+  EXPECT_EQ(count(text, "results.h5:/snapshots/000000/gas/"), 0u);  // no gas in that one
+  EXPECT_NE(text.find("Center=\"Cell\""), std::string::npos);
+  EXPECT_NE(text.find("Dimensions=\"5\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">0 "),
+            std::string::npos);                                    // x nodes from 0
+  EXPECT_NE(text.find(" 0.012</DataItem>"), std::string::npos);    // … to the width
+  EXPECT_NE(text.find(">0 0.001</DataItem>"), std::string::npos);  // y nodes
+  EXPECT_NE(text.find("Dimensions=\"32 3\""), std::string::npos);          // cell vectors
+  // Without gas there is no gas collection at all.
+  const std::vector<XdmfSnapshot> dem_only{{0, 0.0, 10, {}}};
+  EXPECT_EQ(results_xdmf(dem_only, "results.h5").find("3DRectMesh"), std::string::npos);
+}
+
 TEST(Xdmf, TimesAreWrittenExactly) {
   const double t = 0.1 + 0.2;
   const std::vector<XdmfSnapshot> snapshots{{7, t, 1}};
-  const std::string text = particle_xdmf(snapshots, "results.h5");
+  const std::string text = results_xdmf(snapshots, "results.h5");
   const auto at = text.find("<Time Value=\"");
   ASSERT_NE(at, std::string::npos);
   EXPECT_EQ(std::stod(text.substr(at + 13)), t);
@@ -54,7 +73,7 @@ TEST(Xdmf, TimesAreWrittenExactly) {
 
 TEST(Xdmf, EscapesTheFileName) {
   const std::vector<XdmfSnapshot> snapshots{{0, 0.0, 1}};
-  const std::string text = particle_xdmf(snapshots, "a&b<c>.h5");
+  const std::string text = results_xdmf(snapshots, "a&b<c>.h5");
   EXPECT_NE(text.find("a&amp;b&lt;c&gt;.h5:/snapshots/000000/position"), std::string::npos);
 }
 

@@ -3,6 +3,7 @@
 // and seed twice give identical results, and a bad case is refused before anything runs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -97,6 +98,48 @@ TEST(Restart, EqualsTheUninterruptedRunBitForBit) {
   EXPECT_EQ(body[1], 0);
   EXPECT_EQ(body[2], 0);
   EXPECT_EQ(body[3], -1);
+}
+
+// The small bed fluidized: settling ends after 2000 steps, then a CFD step every 200 DEM
+// steps; a frame every 900 steps. The split run stops on a frame but mid CFD step (step 9900),
+// so the resumed run must carry on with the frozen drag and the gas field of the checkpoint.
+params::CaseParams small_gas_case(double duration) {
+  params::CaseParams p = small_case(duration);
+  p.gas.enabled = true;
+  p.gas.cells_x = 4;
+  p.gas.cells_z = 20;
+  p.gas.inlet_superficial_velocity = 0.6;
+  p.settling.enabled = true;
+  p.settling.duration = 0.001;
+  p.output.stats_interval = 0.00045;
+  return p;
+}
+
+TEST(Restart, WithGasEqualsTheUninterruptedRunBitForBit) {
+  const fs::path whole = fresh_dir("gas_whole"), split = fresh_dir("gas_split");
+  ASSERT_TRUE(run_case(small_gas_case(0.008), whole).ok());
+  ASSERT_TRUE(run_case(small_gas_case(0.00395), split).ok());
+  auto resumed = run_case(small_gas_case(0.008), split, split / "checkpoint.h5");
+  ASSERT_TRUE(resumed.ok()) << resumed.error().to_string();
+
+  expect_same_state(whole / "checkpoint.h5", split / "checkpoint.h5");
+  for (const char* field :
+       {"/gas/u", "/gas/w", "/gas/pressure", "/gas/voidage", "/particles/drag_coefficient"})
+    EXPECT_EQ(read<double>(whole / "checkpoint.h5", field),
+              read<double>(split / "checkpoint.h5", field))
+        << field;
+  const fs::path ra = whole / "results.h5", rb = split / "results.h5";
+  const auto dp = read<double>(ra, "/timeseries/pressure_drop");
+  EXPECT_EQ(read<double>(ra, "/timeseries/time").size(), 21u);
+  EXPECT_GT(dp.back(), 0.0) << "the gas flows through the bed";
+  for (const char* column : {"/timeseries/pressure_drop", "/timeseries/bed_height",
+                             "/timeseries/bubble_fraction", "/timeseries/kinetic_energy"}) {
+    const auto a = read<double>(ra, column), b = read<double>(rb, column);
+    ASSERT_EQ(a.size(), b.size()) << column;
+    for (std::size_t k = 0; k < a.size(); ++k)  // NaN (no gas yet) equals NaN here
+      EXPECT_TRUE(a[k] == b[k] || (std::isnan(a[k]) && std::isnan(b[k]))) << column << " " << k;
+  }
+  EXPECT_EQ(read<double>(ra, "/profiles/voidage"), read<double>(rb, "/profiles/voidage"));
 }
 
 TEST(Restart, SameCaseAndSeedGiveIdenticalResults) {

@@ -156,7 +156,19 @@ Status ResultsWriter::reload(std::int64_t frames, std::int64_t snapshots) {
     if (!time.ok()) return time.error();
     auto dims = file_.dimensions(group + "/position");
     if (!dims.ok()) return dims.error();
-    snapshots_[index] = XdmfSnapshot{index, *time, dims->empty() ? 0 : (*dims)[0]};
+    XdmfGasGrid gas;
+    if (file_.exists(group + "/gas/voidage")) {
+      auto nx = file_.read_attribute<std::int64_t>(group + "/gas", "nx");
+      auto nz = file_.read_attribute<std::int64_t>(group + "/gas", "nz");
+      auto width = file_.read_attribute<double>(group + "/gas", "width");
+      auto thickness = file_.read_attribute<double>(group + "/gas", "thickness");
+      auto height = file_.read_attribute<double>(group + "/gas", "height");
+      if (!nx.ok() || !nz.ok() || !width.ok() || !thickness.ok() || !height.ok())
+        return error(group + "/gas",
+                     "lacks its grid attributes (nx, nz, width, thickness, height)");
+      gas = {static_cast<int>(*nx), static_cast<int>(*nz), *width, *thickness, *height};
+    }
+    snapshots_[index] = XdmfSnapshot{index, *time, dims->empty() ? 0 : (*dims)[0], gas};
   }
 
   return in_order([&] { return file_.set_attribute("/", "status", "RUNNING"); },
@@ -167,7 +179,7 @@ Status ResultsWriter::write_xdmf() const {
   std::vector<XdmfSnapshot> listed;
   listed.reserve(snapshots_.size());
   for (const auto& entry : snapshots_) listed.push_back(entry.second);
-  return write_text_atomically(xdmf_path(), particle_xdmf(listed, kResultsName));
+  return write_text_atomically(xdmf_path(), results_xdmf(listed, kResultsName));
 }
 
 Error ResultsWriter::error(std::string_view path, std::string_view message) const {
@@ -297,8 +309,44 @@ Status ResultsWriter::write_snapshot(int index, double time_s, const SnapshotDat
       [&] { return file_.write(group + "/body", data.body); },
       [&] { return file_.set_attribute(group, "time", time_s); }, [&] { return file_.flush(); });
   if (!written.ok()) return written;
-  snapshots_[index] = XdmfSnapshot{index, time_s, n};
+  XdmfGasGrid gas;
+  if (data.gas) {
+    auto grid = write_gas_fields(group + "/gas", *data.gas);
+    if (!grid.ok()) return grid.error();
+    gas = *grid;
+  }
+  snapshots_[index] = XdmfSnapshot{index, time_s, n, gas};
   return write_xdmf();
+}
+
+Result<XdmfGasGrid> ResultsWriter::write_gas_fields(const std::string& group,
+                                                    const gas::GasField& f) {
+  const gas::GasGrid& g = f.grid;
+  if (f.voidage.size() != g.cells() || f.pressure.size() != g.cells() ||
+      f.temperature.size() != g.cells() || f.u.size() != g.x_faces() || f.w.size() != g.z_faces())
+    return error(group, "gas fields do not match their grid of " + std::to_string(g.nx) + " × " +
+                            std::to_string(g.nz) + " cells");
+  // The staggered velocities averaged to the cell centres (y: the 2-D gas has none).
+  std::vector<Vec3> velocity(g.cells());
+  for (int k = 0; k < g.nz; ++k)
+    for (int i = 0; i < g.nx; ++i)
+      velocity[g.cell(i, k)] = Vec3(0.5 * (f.u[g.x_face(i, k)] + f.u[g.x_face(i + 1, k)]), 0.0,
+                                    0.5 * (f.w[g.z_face(i, k)] + f.w[g.z_face(i, k + 1)]));
+  const Status written = in_order(
+      [&] { return file_.write(group + "/voidage", std::span<const double>(f.voidage)); },
+      [&] { return file_.write(group + "/pressure", std::span<const double>(f.pressure)); },
+      [&] {
+        return file_.write(group + "/gas_temperature", std::span<const double>(f.temperature));
+      },
+      [&] { return file_.write(group + "/gas_velocity", std::span<const Vec3>(velocity)); },
+      [&] { return file_.set_attribute(group, "nx", static_cast<std::int64_t>(g.nx)); },
+      [&] { return file_.set_attribute(group, "nz", static_cast<std::int64_t>(g.nz)); },
+      [&] { return file_.set_attribute(group, "width", g.width); },
+      [&] { return file_.set_attribute(group, "thickness", g.thickness); },
+      [&] { return file_.set_attribute(group, "height", g.height); },
+      [&] { return file_.flush(); });
+  if (!written.ok()) return written.error();
+  return XdmfGasGrid{g.nx, g.nz, g.width, g.thickness, g.height};
 }
 
 Status ResultsWriter::finish(const RunSummary& summary) {

@@ -9,6 +9,9 @@
 //   /profiles/             z (cell centres), NAME (frames × nz, float64)
 //   /snapshots/NNNNNN/     attr time; position, velocity (n×3 float64), radius, temperature
 //                          (float64), body (int32, −1 for a free sphere)
+//   /snapshots/NNNNNN/gas/ with gas: attrs nx, nz, width, thickness, height; cell fields
+//                          (nx·nz, x fastest) voidage, pressure [Pa], gas_temperature [K],
+//                          gas_velocity (nx·nz × 3, interstitial, at the cell centres) [m/s]
 //
 // The file is flushed after every frame, so it stays readable up to the last whole frame if
 // the process dies. Not safe to use from two threads at once.
@@ -25,6 +28,7 @@
 
 #include "hotbed/core/error.h"
 #include "hotbed/core/vec3.h"
+#include "hotbed/gas/gas_field.h"
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/io/xdmf.h"
 #include "hotbed/particles/particle_store.h"
@@ -77,6 +81,7 @@ struct SnapshotData {
   std::span<const double> radius;       ///< [m]
   std::span<const double> temperature;  ///< [K]
   std::span<const std::int32_t> body;   ///< −1: free sphere, else body index
+  const gas::GasField* gas = nullptr;   ///< the gas fields too, when given
 };
 
 /// Writes DIR/results.h5 and DIR/results.xmf for one run.
@@ -137,6 +142,7 @@ class ResultsWriter {
   Status check_timeseries_row(const TimeseriesRow& row) const;
   Status reload(std::int64_t frames, std::int64_t snapshots);
   Status write_xdmf() const;
+  Result<XdmfGasGrid> write_gas_fields(const std::string& group, const gas::GasField& gas);
 
   struct ColumnSpec {
     std::string name;

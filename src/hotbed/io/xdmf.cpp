@@ -1,5 +1,6 @@
 #include "hotbed/io/xdmf.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -63,6 +64,51 @@ void data_item(std::string& out, const Field& field, std::uint64_t n, const std:
          group + "/" + field.name + "</DataItem>\n";
 }
 
+// Node coordinates 0, h, 2h, … of `cells` cells of size `length`/cells, as XML text.
+std::string coordinates(int cells, double length) {
+  std::string text;
+  for (int k = 0; k <= cells; ++k) {
+    if (k > 0) text += ' ';
+    text += exact(length * k / cells);
+  }
+  return text;
+}
+
+void gas_grid(std::string& out, const XdmfSnapshot& snapshot, const std::string& h5) {
+  const XdmfGasGrid& g = snapshot.gas;
+  const std::string group = snapshot_group(snapshot.index) + "/gas";
+  const std::string cells = std::to_string(static_cast<long long>(g.nx) * g.nz);
+  out += "      <Grid Name=\"gas_" + group.substr(11, 6) + "\" GridType=\"Uniform\">\n";
+  out += "        <Time Value=\"" + exact(snapshot.time_s) + "\"/>\n";
+  out += "        <Topology TopologyType=\"3DRectMesh\" Dimensions=\"" + std::to_string(g.nz + 1) +
+         " 2 " + std::to_string(g.nx + 1) + "\"/>\n";
+  out += "        <Geometry GeometryType=\"VXVYVZ\">\n";
+  const auto axis = [&](int n, double length) {
+    out += "          <DataItem Dimensions=\"" + std::to_string(n + 1) +
+           "\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">" + coordinates(n, length) +
+           "</DataItem>\n";
+  };
+  axis(g.nx, g.width);
+  axis(1, g.thickness);
+  axis(g.nz, g.height);
+  out += "        </Geometry>\n";
+  struct GasField {
+    const char* name;
+    bool vector;
+  };
+  for (const GasField field :
+       {GasField{"voidage", false}, GasField{"pressure", false}, GasField{"gas_temperature", false},
+        GasField{"gas_velocity", true}}) {
+    out += "        <Attribute Name=\"" + std::string(field.name) + "\" AttributeType=\"" +
+           (field.vector ? "Vector" : "Scalar") + "\" Center=\"Cell\">\n";
+    out += "          <DataItem Dimensions=\"" + cells + (field.vector ? " 3" : "") +
+           "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + h5 + ":" + group + "/" +
+           field.name + "</DataItem>\n";
+    out += "        </Attribute>\n";
+  }
+  out += "      </Grid>\n";
+}
+
 }  // namespace
 
 std::string snapshot_group(int index) {
@@ -71,7 +117,7 @@ std::string snapshot_group(int index) {
   return text;
 }
 
-std::string particle_xdmf(std::span<const XdmfSnapshot> snapshots, std::string_view h5_name) {
+std::string results_xdmf(std::span<const XdmfSnapshot> snapshots, std::string_view h5_name) {
   const std::string h5 = xml_escape(h5_name);
   std::string out;
   out += "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n";
@@ -102,6 +148,14 @@ std::string particle_xdmf(std::span<const XdmfSnapshot> snapshots, std::string_v
     out += "      </Grid>\n";
   }
   out += "    </Grid>\n";
+  const bool any_gas = std::any_of(snapshots.begin(), snapshots.end(),
+                                   [](const XdmfSnapshot& s) { return s.gas.nx > 0; });
+  if (any_gas) {
+    out += "    <Grid Name=\"gas\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const auto& snapshot : snapshots)
+      if (snapshot.gas.nx > 0) gas_grid(out, snapshot, h5);
+    out += "    </Grid>\n";
+  }
   out += "  </Domain>\n";
   out += "</Xdmf>\n";
   return out;

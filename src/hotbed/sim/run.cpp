@@ -243,8 +243,9 @@ Status Runner::write_snapshot() {
     t[k] = p.temperature[at[k]];
     body[k] = p.body[at[k]];
   }
-  if (Status s = results_->write_snapshot(static_cast<int>(state_.snapshots_written), state_.time,
-                                          io::SnapshotData{x, v, r, t, body});
+  if (Status s = results_->write_snapshot(
+          static_cast<int>(state_.snapshots_written), state_.time,
+          io::SnapshotData{x, v, r, t, body, gas_ ? &state_.gas : nullptr});
       !s.ok())
     return s;
   ++state_.snapshots_written;
