@@ -214,8 +214,15 @@ grpc::Status SimulationService::submit(const std::string& owner,
     }
   }
   if (ctx_.options.on_submit) ctx_.options.on_submit();
-  response = to_proto(record, true);
+  response = job_message(record, true);
   return grpc::Status::OK;
+}
+
+v1::Job SimulationService::job_message(const JobRecord& record, bool full) {
+  std::int64_t position = 0;
+  if (record.state == JobState::kQueued)
+    if (auto p = ctx_.store.queue_position(record.id)) position = *p;
+  return to_proto(record, full, static_cast<int>(position));
 }
 
 void SimulationService::record_state_change(const std::string& job_id, v1::JobState from,
@@ -237,7 +244,7 @@ grpc::ServerUnaryReactor* SimulationService::GetJob(grpc::CallbackServerContext*
   if (status.ok()) {
     auto job = ctx_.store.get(owner, request->job_id());
     if (job) {
-      *response = to_proto(*job, request->view() != v1::JOB_VIEW_BASIC);
+      *response = job_message(*job, request->view() != v1::JOB_VIEW_BASIC);
     } else {
       status = from_store_error(job.error(), request->job_id());
     }
@@ -320,7 +327,7 @@ grpc::Status SimulationService::list(const std::string& owner, const v1::ListJob
       auto whole = ctx_.store.get(owner, it->id);  // list() leaves the case out
       if (whole) *it = std::move(*whole);
     }
-    *response.add_jobs() = to_proto(*it, full);
+    *response.add_jobs() = job_message(*it, full);
   }
   if (it != jobs.end() && response.jobs_size() > 0) {
     const auto& last = response.jobs(response.jobs_size() - 1);
@@ -347,7 +354,7 @@ grpc::Status SimulationService::cancel(const std::string& owner, const std::stri
   auto job = ctx_.store.get(owner, job_id);
   if (!job) return from_store_error(job.error(), job_id);
   if (job->state == JobState::kCancelled) {
-    response = to_proto(*job, true);
+    response = job_message(*job, true);
     return grpc::Status::OK;
   }
   if (job->state == JobState::kSucceeded || job->state == JobState::kFailed) {
@@ -363,7 +370,7 @@ grpc::Status SimulationService::cancel(const std::string& owner, const std::stri
   } else if (after->state == JobState::kRunning && ctx_.cancels != nullptr) {
     ctx_.cancels->request_stop(job_id);
   }
-  response = to_proto(*after, true);
+  response = job_message(*after, true);
   return grpc::Status::OK;
 }
 

@@ -68,6 +68,8 @@ class SimulationService final : public v1::SimulationService::CallbackService {
   grpc::Status validate(const v1::ValidateCaseRequest& request, v1::ValidateCaseResponse& response);
   grpc::Status info(const std::string& identity, v1::ServerInfo& response);
 
+  /// The Job message of `record`, with its queue position while it is QUEUED.
+  v1::Job job_message(const JobRecord& record, bool full);
   /// Stores a StateChange event for the job and announces it; closes the hub channel when
   /// `to` is terminal.
   void record_state_change(const std::string& job_id, v1::JobState from, v1::JobState to,

@@ -716,6 +716,17 @@ StoreResult<std::vector<JobEvent>> JobStore::events(const std::string& id, std::
   });
 }
 
+StoreResult<std::int64_t> JobStore::queue_position(const std::string& id) {
+  return impl_->guarded("queue_position", [&]() -> StoreResult<std::int64_t> {
+    SQLite::Statement q(impl_->db,
+                        "SELECT COUNT(*) FROM jobs WHERE state = 'QUEUED' AND ord <= "
+                        "(SELECT ord FROM jobs WHERE id = ? AND state = 'QUEUED')");
+    q.bind(1, id);
+    q.executeStep();
+    return q.getColumn(0).getInt64();
+  });
+}
+
 StoreResult<std::map<JobState, std::int64_t>> JobStore::count_by_state() {
   return impl_->guarded("count_by_state", [&]() -> StoreResult<std::map<JobState, std::int64_t>> {
     std::map<JobState, std::int64_t> counts;

@@ -160,6 +160,10 @@ class JobStore {
   StoreResult<std::vector<JobEvent>> events(const std::string& id, std::int64_t from_seq,
                                             int limit);
 
+  /// Where QUEUED job `id` stands in the queue that all owners share: 1 for the next job to
+  /// start, 2 for the one after it, …; 0 when the job is not QUEUED (or absent).
+  StoreResult<std::int64_t> queue_position(const std::string& id);
+
   /// How many jobs are in each state, all owners together; every state is present.
   StoreResult<std::map<JobState, std::int64_t>> count_by_state();
 

@@ -280,6 +280,29 @@ TEST(ServerService, ServerLimitsAndQueueFull) {
   EXPECT_EQ(submit(q, small_case(), job).error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
 }
 
+TEST(ServerService, QueuedJobsKnowTheirPlaceInTheSharedQueue) {
+  Server s("tok-a alice\ntok-b bob\n");  // no workers: every job stays QUEUED
+  v1::Job a, b, c;
+  ASSERT_TRUE(submit(s, small_case(), a, "", "tok-a").ok());
+  ASSERT_TRUE(submit(s, small_case(), b, "", "tok-b").ok());
+  ASSERT_TRUE(submit(s, small_case(), c, "", "tok-a").ok());
+  EXPECT_EQ(a.queue_position(), 1);
+  EXPECT_EQ(b.queue_position(), 2);  // bob's job is in the same queue
+  EXPECT_EQ(c.queue_position(), 3);
+  v1::CancelJobRequest cancel;
+  cancel.set_job_id(a.id());
+  v1::Job cancelled;
+  auto ctx = context("tok-a");
+  ASSERT_TRUE(s.stub().CancelJob(ctx.get(), cancel, &cancelled).ok());
+  EXPECT_EQ(cancelled.queue_position(), 0) << "a cancelled job is out of the queue";
+  v1::GetJobRequest get;
+  get.set_job_id(c.id());
+  v1::Job now;
+  auto ctx2 = context("tok-a");
+  ASSERT_TRUE(s.stub().GetJob(ctx2.get(), get, &now).ok());
+  EXPECT_EQ(now.queue_position(), 2);
+}
+
 TEST(ServerService, JobsAreInvisibleToOtherIdentities) {
   Server s("tok-a alice\n# a comment\ntok-b bob\n");
   v1::Job job;

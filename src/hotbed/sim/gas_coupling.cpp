@@ -1,5 +1,6 @@
 #include "hotbed/sim/gas_coupling.h"
 
+#include "hotbed/core/timer.h"
 #include "hotbed/coupling/voidage_deposition.h"
 
 namespace hotbed::sim {
@@ -22,6 +23,7 @@ void GasCoupling::deposit(SimulationState& s) const {
 }
 
 Status GasCoupling::gas_step(SimulationState& s, bool first) {
+  WallTimer timer;
   s.gas.voidage_old = s.gas.voidage;
   deposit(s);
   if (first) {
@@ -30,14 +32,24 @@ Status GasCoupling::gas_step(SimulationState& s, bool first) {
     drag_.freeze(s.gas, s.particles);
   }
   const gas::MomentumExchange exchange = drag_.exchange(s.particles, first ? 0.0 : cfd_dt_);
-  if (Status st = solver_.step(s.gas, exchange, cfd_dt_); !st.ok()) {
+  coupling_seconds_ += timer.seconds();
+  timer.reset();
+  const Status solved = solver_.step(s.gas, exchange, cfd_dt_);
+  gas_seconds_ += timer.seconds();
+  timer.reset();
+  if (Status st = solved; !st.ok()) {
     return Error{"gas step at t = " + std::to_string(s.time) + " s: " + st.error().message,
                  st.error().fields};
   }
   drag_.freeze(s.gas, s.particles);
+  coupling_seconds_ += timer.seconds();
   return {};
 }
 
-void GasCoupling::add_forces(particles::ParticleStore& p) { drag_.add_drag(p, dem_dt_); }
+void GasCoupling::add_forces(particles::ParticleStore& p) {
+  WallTimer timer;
+  drag_.add_drag(p, dem_dt_);
+  coupling_seconds_ += timer.seconds();
+}
 
 }  // namespace hotbed::sim

@@ -33,6 +33,11 @@ class GasCoupling : public ParticleForcing {
   /// Step 4: adds every sphere's frozen drag for one DEM sub-step.
   void add_forces(particles::ParticleStore& p) override;
 
+  /// Wall-clock seconds spent so far in the gas solve and in the coupling (voidage, freezing
+  /// and adding the drag, the exchange); the rest of a run's time is DEM and output.
+  double gas_seconds() const { return gas_seconds_; }
+  double coupling_seconds() const { return coupling_seconds_; }
+
   /// ΔP [Pa] inlet to outlet, net of the gas head.
   double pressure_drop(const SimulationState& s) const { return solver_.pressure_drop(s.gas); }
   const gas::GasSolver& solver() const { return solver_; }
@@ -42,6 +47,8 @@ class GasCoupling : public ParticleForcing {
   coupling::DragCoupling drag_;
   double cfd_dt_;
   double dem_dt_;
+  double gas_seconds_ = 0.0;
+  double coupling_seconds_ = 0.0;
 };
 
 }  // namespace hotbed::sim

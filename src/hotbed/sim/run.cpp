@@ -299,6 +299,10 @@ Result<RunSummary> Runner::execute(std::stop_token stop) {
   summary.wall_seconds = timer_.seconds();
   summary.particle_steps =
       (state_.step - start_step_) * static_cast<std::int64_t>(state_.particles.size());
+  if (gas_) {
+    summary.gas_seconds = gas_->gas_seconds();
+    summary.coupling_seconds = gas_->coupling_seconds();
+  }
   return summary;
 }
 

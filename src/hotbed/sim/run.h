@@ -48,6 +48,8 @@ struct RunSummary {
   double time = 0.0;       ///< simulated time at the end [s]
   double wall_seconds = 0.0;
   std::int64_t particle_steps = 0;  ///< particles × steps done by this call
+  double gas_seconds = 0.0;         ///< of wall_seconds, in the gas solve
+  double coupling_seconds = 0.0;    ///< of wall_seconds, in the coupling (voidage, drag)
 };
 
 /// Runs a validated case to its end, or until `stop` is requested (then it checkpoints and

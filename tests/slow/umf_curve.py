@@ -1,0 +1,134 @@
+#!/usr/bin/python3
+"""The pressure-drop curve of the reference bed (PHYSICS.md §8, §9 item 9; docs/validation.md):
+the settled bed is fluidized with a rising and then a falling superficial velocity, each held
+for --segment seconds, one `hotbed run` continued from the last one's checkpoint per velocity.
+Writes umf_curve.csv and umf_curve.png to OUT_DIR and prints the measured minimum fluidization
+velocity: where the fixed-bed branch of the falling curve (ΔP = a U + b U², fitted to the
+points below 90 % of the plateau) reaches the plateau (the mean ΔP above 0.45 m/s).
+
+usage: umf_curve.py HOTBED_CLI SOURCE_DIR OUT_DIR [--segment 0.15] [--threads 2]
+Fails (exit 1) when the plateau is not within 10 % of the bed weight per area or the measured
+Umf is outside 0.1–0.6 m/s.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+RISING = [0.05, 0.10, 0.15, 0.20, 0.25, 0.30, 0.35, 0.40, 0.50, 0.60]
+FALLING = [0.50, 0.40, 0.35, 0.30, 0.25, 0.20, 0.15, 0.10, 0.05]
+PAPER_UMF = 0.187   # m/s, the study's value
+WEN_YU_UMF = 0.189  # m/s, PHYSICS.md §8 (hot air, Sauter diameter 0.922 mm)
+SAUTER = 0.922e-3   # m
+MU, RHO = 1.85e-5, 0.9213  # Pa s, kg/m³: the case's gas (table viscosity, ideal gas at 110 °C)
+
+
+def run_segments(cli, case, out, segment, threads):
+    run_dir = os.path.join(out, "run")
+    checkpoint = os.path.join(run_dir, "checkpoint.h5")
+    speeds = RISING + FALLING
+    for k, u in enumerate(speeds):
+        command = [cli, "run", case, "-o", run_dir, "--threads", str(threads), "--json",
+                   "--set", f"gas.inlet_superficial_velocity_m_per_s={u}",
+                   "--set", f"numerics.duration_s={(k + 1) * segment:.6f}",
+                   "--set", "output.snapshot_interval_s=0"]
+        if k > 0:
+            command += ["--restart", checkpoint]
+        done = subprocess.run(command, capture_output=True, text=True)
+        if done.returncode != 0:
+            sys.exit(f"segment {k} (U = {u} m/s) failed:\n{done.stdout[-2000:]}{done.stderr}")
+        print(f"U = {u:.2f} m/s done ({k + 1}/{len(speeds)})", flush=True)
+    return speeds, os.path.join(run_dir, "results.h5")
+
+
+def ergun_umf(weight_per_area, height, eps):
+    """The model's own Ergun estimate: ΔP/H of the packed bed equals W/(A H) at U."""
+    a = 150 * MU * (1 - eps) ** 2 / (eps ** 3 * SAUTER ** 2)
+    b = 1.75 * RHO * (1 - eps) / (eps ** 3 * SAUTER)
+    g = weight_per_area / height
+    return (-a + math.sqrt(a * a + 4 * b * g)) / (2 * b)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("cli")
+    parser.add_argument("source")
+    parser.add_argument("out")
+    parser.add_argument("--segment", type=float, default=0.15)
+    parser.add_argument("--threads", type=int, default=2)
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    case = os.path.join(args.source, "cases", "validation", "reference_bed_fluidization.json")
+    speeds, results = run_segments(args.cli, case, args.out, args.segment, args.threads)
+
+    with h5py.File(results) as f:
+        t = f["timeseries/time"][:]
+        dp = f["timeseries/pressure_drop"][:]
+        ratio = f["timeseries/pressure_drop_ratio"][:]
+        height = f["timeseries/bed_height"][:]
+        settle = json.loads(f.attrs["case_json"])["settling"]["duration_s"]
+    weight = float(np.nanmedian(dp / ratio))  # W/A [Pa] of this bed
+    packed = float(height[np.searchsorted(t, settle)])
+    rows = []
+    for k, u in enumerate(speeds):
+        start = settle + k * args.segment
+        window = (t > start + args.segment / 3) & (t <= start + args.segment + 1e-9)
+        rows.append((u, "rising" if k < len(RISING) else "falling", float(np.mean(dp[window])),
+                     float(np.mean(height[window]))))
+    with open(os.path.join(args.out, "umf_curve.csv"), "w", newline="") as out:
+        w = csv.writer(out)
+        w.writerow(["superficial_velocity_m_per_s", "branch", "pressure_drop_pa", "bed_height_m"])
+        w.writerows(rows)
+
+    plateau = float(np.mean([r[2] for r in rows if r[0] >= 0.45]))
+    fixed = [(r[0], r[2]) for r in rows if r[1] == "falling" and r[2] < 0.9 * plateau]
+    us = np.array([x[0] for x in fixed])
+    dps = np.array([x[1] for x in fixed])
+    coef, *_ = np.linalg.lstsq(np.stack([us, us * us], axis=1), dps, rcond=None)
+    a, b = coef
+    umf = (-a + math.sqrt(a * a + 4 * b * plateau)) / (2 * b) if b > 0 else plateau / a
+    # Packed-bed voidage from the settled height: solid volume over the box below it.
+    solid = 2500 * math.pi / 6 * (1e-3 ** 3 + 0.8e-3 ** 3)
+    eps = 1 - solid / (0.06 * 0.001 * packed)
+    umf_ergun = ergun_umf(weight, packed, eps)
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for branch, marker in (("rising", "o-"), ("falling", "s--")):
+        pts = [(r[0], r[2]) for r in rows if r[1] == branch]
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], marker, label=f"{branch} velocity")
+    ax.axhline(weight, color="k", lw=0.8, label=f"W/A = {weight:.1f} Pa")
+    grid = np.linspace(0, umf, 50)
+    ax.plot(grid, a * grid + b * grid ** 2, ":", color="gray", label="fixed-bed fit (falling)")
+    for value, text, color in ((PAPER_UMF, "paper", "tab:red"), (WEN_YU_UMF, "Wen–Yu", "tab:green"),
+                               (umf_ergun, "model Ergun", "tab:purple"),
+                               (umf, "measured", "tab:blue")):
+        ax.axvline(value, color=color, lw=0.9, ls="-.")
+        ax.text(value, 0.04 * weight, f" {text} {value:.3f}", rotation=90, color=color,
+                va="bottom", fontsize=8)
+    ax.set_xlabel("superficial gas velocity U [m/s]")
+    ax.set_ylabel("pressure drop ΔP [Pa]")
+    ax.set_title("Reference bed: ΔP–U, 5000 PE spheres, 0.06 m × 1 mm")
+    ax.set_ylim(0, 1.25 * max(weight, max(r[2] for r in rows)))
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "umf_curve.png"), dpi=120)
+
+    summary = {"weight_per_area_pa": weight, "plateau_pa": plateau, "packed_height_m": packed,
+               "packed_voidage": eps, "umf_measured_m_per_s": umf, "umf_ergun_m_per_s": umf_ergun,
+               "umf_paper_m_per_s": PAPER_UMF, "umf_wen_yu_m_per_s": WEN_YU_UMF}
+    print(json.dumps(summary))
+    ok = abs(plateau / weight - 1) < 0.10 and 0.1 < umf < 0.6
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
