@@ -12,15 +12,21 @@ target_include_directories(hotbed_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 # tests can inspect the database file directly.
 target_link_libraries(hotbed_server_core PUBLIC hotbed_core SQLiteCpp)
 
+# hotbed_server_events: job states and StateChange events as service.proto spells them, shared
+# by the workers and the service.
+file(GLOB server_events_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/events/*.cpp)
+add_library(hotbed_server_events STATIC ${server_events_sources})
+target_link_libraries(hotbed_server_events PUBLIC hotbed_server_core hotbed_proto)
+
 # hotbed_server_worker: the worker pool that runs jobs with the engine (no gRPC).
 file(GLOB server_worker_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worker/*.cpp)
 add_library(hotbed_server_worker STATIC ${server_worker_sources})
-target_link_libraries(hotbed_server_worker PUBLIC hotbed_server_core hotbed_engine hotbed_proto)
+target_link_libraries(hotbed_server_worker PUBLIC hotbed_server_events hotbed_engine)
 
 # hotbed_server_service: the gRPC layer (callback API) over the store and the hub; no workers.
 file(GLOB server_service_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/service/*.cpp)
 add_library(hotbed_server_service STATIC ${server_service_sources})
-target_link_libraries(hotbed_server_service PUBLIC hotbed_server_core hotbed_grpc hotbed_engine
+target_link_libraries(hotbed_server_service PUBLIC hotbed_server_events hotbed_grpc hotbed_engine
                       gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog CLI11::CLI11)
 
 # hotbed-server: the service, health checking, reflection and the worker pool.

@@ -52,6 +52,12 @@ add_test(NAME service.server_process
                  $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR})
 set_tests_properties(service.server_process PROPERTIES LABELS service TIMEOUT 600)
 
+# The ΔP–U curve of the reference bed (about 15 minutes on two cores): docs/validation.md §9.
+add_test(NAME slow.umf_curve
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/umf_curve.py
+                 $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/umf_curve)
+set_tests_properties(slow.umf_curve PROPERTIES LABELS slow TIMEOUT 3600)
+
 # The settling bed uses both cores for a minute; beside other tests its OpenMP barriers wait
 # for a descheduled thread at every step, so it runs alone.
 set_tests_properties(physics.settling_bed_height PROPERTIES RUN_SERIAL TRUE)

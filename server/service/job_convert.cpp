@@ -20,39 +20,6 @@ std::int64_t now_ms() {
       .count();
 }
 
-v1::JobState to_proto(JobState state) {
-  switch (state) {
-    case JobState::kQueued:
-      return v1::JOB_STATE_QUEUED;
-    case JobState::kRunning:
-      return v1::JOB_STATE_RUNNING;
-    case JobState::kSucceeded:
-      return v1::JOB_STATE_SUCCEEDED;
-    case JobState::kFailed:
-      return v1::JOB_STATE_FAILED;
-    case JobState::kCancelled:
-      return v1::JOB_STATE_CANCELLED;
-  }
-  return v1::JOB_STATE_UNSPECIFIED;
-}
-
-std::optional<JobState> from_proto(v1::JobState state) {
-  switch (state) {
-    case v1::JOB_STATE_QUEUED:
-      return JobState::kQueued;
-    case v1::JOB_STATE_RUNNING:
-      return JobState::kRunning;
-    case v1::JOB_STATE_SUCCEEDED:
-      return JobState::kSucceeded;
-    case v1::JOB_STATE_FAILED:
-      return JobState::kFailed;
-    case v1::JOB_STATE_CANCELLED:
-      return JobState::kCancelled;
-    default:
-      return std::nullopt;
-  }
-}
-
 v1::Job to_proto(const JobRecord& r, bool full, int queue_position) {
   v1::Job job;
   job.set_id(r.id);
@@ -82,16 +49,6 @@ v1::Job to_proto(const JobRecord& r, bool full, int queue_position) {
                                                       options);
   }
   return job;
-}
-
-v1::JobEvent make_state_change(v1::JobState from, v1::JobState to, const std::string& message) {
-  v1::JobEvent e;
-  set_time(e.mutable_time(), now_ms());
-  auto* s = e.mutable_state_change();
-  s->set_from_state(from);
-  s->set_to_state(to);
-  s->set_message(message);
-  return e;
 }
 
 std::optional<v1::JobEvent> to_proto(const JobEvent& stored) {

@@ -20,23 +20,6 @@ void stamp_now(v1::JobEvent& event) {
 
 }  // namespace
 
-v1::JobState to_proto_state(std::optional<JobState> state) {
-  if (!state) return v1::JOB_STATE_UNSPECIFIED;
-  switch (*state) {
-    case JobState::kQueued:
-      return v1::JOB_STATE_QUEUED;
-    case JobState::kRunning:
-      return v1::JOB_STATE_RUNNING;
-    case JobState::kSucceeded:
-      return v1::JOB_STATE_SUCCEEDED;
-    case JobState::kFailed:
-      return v1::JOB_STATE_FAILED;
-    case JobState::kCancelled:
-      return v1::JOB_STATE_CANCELLED;
-  }
-  return v1::JOB_STATE_UNSPECIFIED;
-}
-
 v1::JobProgress progress_message(const sim::Progress& progress, double earlier_wall_seconds) {
   v1::JobProgress m;
   m.set_step(progress.step);
@@ -89,13 +72,7 @@ v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<doubl
 }
 
 v1::JobEvent state_event(std::optional<JobState> from, JobState to, const std::string& message) {
-  v1::JobEvent event;
-  stamp_now(event);
-  v1::StateChange* change = event.mutable_state_change();
-  change->set_from_state(to_proto_state(from));
-  change->set_to_state(to_proto_state(to));
-  change->set_message(message);
-  return event;
+  return make_state_change(to_proto(from), to_proto(to), message);
 }
 
 v1::JobEvent log_event(v1::LogLevel level, std::string_view text) {

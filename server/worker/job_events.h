@@ -12,6 +12,7 @@
 #include "hotbed/sim/run.h"
 #include "hotbed/stats/frame_stats.h"
 #include "hotbed/v1/service.pb.h"
+#include "server/events/job_state_proto.h"
 #include "server/queue/job_state.h"
 
 namespace hotbed::server {
@@ -20,9 +21,6 @@ namespace hotbed::server {
 inline constexpr std::string_view kFrameEventKind = "frame";
 inline constexpr std::string_view kStateEventKind = "state";
 inline constexpr std::string_view kLogEventKind = "log";
-
-/// The proto spelling of a job state; nullopt → JOB_STATE_UNSPECIFIED.
-v1::JobState to_proto_state(std::optional<JobState> state);
 
 /// The JobProgress of a run: `progress` as sim::run reports it, plus `earlier_wall_seconds` [s]
 /// spent by the job's earlier runs (before a restart). The remaining wall time is estimated from

@@ -103,7 +103,8 @@ TEST(CaseToParams, DemoAndValidationCasesAreClean) {
   const auto demo = prepare_case(kCases / "demo.json");
   ASSERT_TRUE(demo) << demo.error().to_string();
   EXPECT_TRUE(demo->warnings.empty());
-  EXPECT_FALSE(demo->params.gas.enabled);
+  EXPECT_TRUE(demo->params.gas.enabled);  // the demo bed is fluidized after settling
+  EXPECT_DOUBLE_EQ(demo->params.gas.inlet_superficial_velocity, 0.6);
   EXPECT_FALSE(demo->params.energy.enabled);
   EXPECT_FALSE(demo->params.bridges.enabled);
   EXPECT_EQ(demo->params.insertion.species[0].count + demo->params.insertion.species[1].count, 600);

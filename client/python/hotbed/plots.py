@@ -23,16 +23,23 @@ def read_timeseries(path):
 
 
 def plot_overview(results, output, title=None):
-    """Writes a 2×2 overview figure of results.h5 to `output` (PNG, PDF, …)."""
+    """Writes an overview figure of results.h5 to `output` (PNG, PDF, …): contacts, kinetic
+    energy and agglomerates, and with gas the pressure-drop ratio and the bubble fraction."""
     ts = read_timeseries(results)
     t = ts["time"]
-    fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
     panels = [
         ("contacts", "sphere–sphere contacts", "linear"),
         ("kinetic_energy", "kinetic energy [J]", "log"),
         ("agglomerate_count", "agglomerates (≥ 2 spheres)", "linear"),
         ("largest_agglomerate", "largest agglomerate [spheres]", "linear"),
     ]
+    if "pressure_drop_ratio" in ts:  # a case with gas: how well the bed is fluidized
+        panels += [
+            ("pressure_drop_ratio", "ΔP / (bed weight / area)", "linear"),
+            ("bubble_fraction", "bubble fraction (ε > 0.8 in the bed)", "linear"),
+        ]
+    rows = len(panels) // 2
+    fig, axes = plt.subplots(rows, 2, figsize=(10, 3.25 * rows), sharex=True)
     settling = ts["phase"] == 0 if "phase" in ts else np.zeros_like(t, dtype=bool)
     for ax, (name, label, scale) in zip(axes.flat, panels):
         values = ts[name]
@@ -44,7 +51,7 @@ def plot_overview(results, output, title=None):
         ax.grid(alpha=0.3)
         if settling.any():
             ax.axvspan(t[settling].min(), t[settling].max(), color="0.9", zorder=0)
-    for ax in axes[1]:
+    for ax in axes[-1]:
         ax.set_xlabel("time [s]")
     fig.suptitle(title or str(results))
     fig.tight_layout()
