@@ -21,7 +21,7 @@
 #include "hotbed/case/to_params.h"
 #include "hotbed/core/json_quote.h"
 #include "progress_printer.h"
-#include "server/store/sha256.h"
+#include "hotbed/core/sha256.h"
 #include "server_connection.h"
 
 namespace hotbed::cli {
@@ -241,7 +241,7 @@ grpc::Status fetch_artifact(v1::SimulationService::Stub& stub, const ServerOptio
   grpc::Status status = reader->Finish();
   if (!status.ok()) return status;
   std::ifstream in(partial, std::ios::binary);
-  server::Sha256 hash;
+  Sha256 hash;
   std::vector<char> buffer(1 << 20);
   while (in) {
     in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));

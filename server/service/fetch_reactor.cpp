@@ -4,7 +4,7 @@
 #include <system_error>
 
 #include "server/service/rich_status.h"
-#include "server/store/sha256.h"
+#include "hotbed/core/sha256.h"
 
 namespace hotbed::server {
 namespace {

@@ -12,7 +12,7 @@
 #include "server/service/job_convert.h"
 #include "server/service/rich_status.h"
 #include "server/service/watch_reactor.h"
-#include "server/store/sha256.h"
+#include "hotbed/core/sha256.h"
 
 namespace hotbed::server {
 namespace {

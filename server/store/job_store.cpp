@@ -16,7 +16,7 @@
 #include <utility>
 
 #include "hotbed/core/json_quote.h"
-#include "server/store/sha256.h"
+#include "hotbed/core/sha256.h"
 
 namespace hotbed::server {
 namespace {

@@ -20,7 +20,7 @@
 #include "server/service/job_convert.h"
 #include "server/service/simulation_service.h"
 #include "server/store/job_store.h"
-#include "server/store/sha256.h"
+#include "hotbed/core/sha256.h"
 #include "server/stream/stream_hub.h"
 
 namespace fs = std::filesystem;

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "server/store/job_store.h"
-#include "server/store/sha256.h"
+#include "hotbed/core/sha256.h"
 
 namespace hotbed::server {
 namespace {

@@ -1,9 +1,9 @@
-#include "server/store/sha256.h"
+#include "hotbed/core/sha256.h"
 
 #include <algorithm>
 #include <cstring>
 
-namespace hotbed::server {
+namespace hotbed {
 namespace {
 
 constexpr std::array<std::uint32_t, 64> kRoundConstants = {
@@ -105,4 +105,4 @@ std::string sha256_hex(std::string_view bytes) {
   return s.hex();
 }
 
-}  // namespace hotbed::server
+}  // namespace hotbed

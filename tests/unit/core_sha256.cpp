@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "server/store/sha256.h"
+#include "hotbed/core/sha256.h"
 
-namespace hotbed::server {
+namespace hotbed {
 namespace {
 
 TEST(Sha256, KnownVectors) {
@@ -40,4 +40,4 @@ TEST(Sha256, PaddingLengthsAroundTheBlockEnd) {
 }
 
 }  // namespace
-}  // namespace hotbed::server
+}  // namespace hotbed

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace hotbed::server {
+namespace hotbed {
 
 /// Incremental SHA-256: update() any number of times, then hex() once.
 class Sha256 {
@@ -30,4 +30,4 @@ class Sha256 {
 /// The SHA-256 of `bytes` as 64 lowercase hex digits.
 std::string sha256_hex(std::string_view bytes);
 
-}  // namespace hotbed::server
+}  // namespace hotbed
