@@ -1,11 +1,10 @@
 #pragma once
 // Errors of the server's parts as values, each with a code the service maps one to one onto a
-// gRPC status (STYLE.md §5). Like hotbed::Result, nothing here throws across the API.
+// gRPC status (STYLE.md §5); held in hotbed::Result and hotbed::BasicStatus like the engine's
+// errors. Nothing here throws across the API.
 
 #include <string>
 #include <string_view>
-#include <utility>
-#include <variant>
 #include <vector>
 
 #include "hotbed/core/error.h"
@@ -54,38 +53,11 @@ struct StoreError {
   Error to_error() const { return Error{message, fields}; }
 };
 
-/// A value or a StoreError; the same interface as hotbed::Result.
+/// A value or a StoreError.
 template <typename T>
-class StoreResult {
- public:
-  StoreResult(T value) : state_(std::move(value)) {}           // NOLINT: implicit by design
-  StoreResult(StoreError error) : state_(std::move(error)) {}  // NOLINT: implicit by design
-  bool ok() const { return std::holds_alternative<T>(state_); }
-  explicit operator bool() const { return ok(); }
-  T& value() { return std::get<T>(state_); }
-  const T& value() const { return std::get<T>(state_); }
-  T& operator*() { return value(); }
-  const T& operator*() const { return value(); }
-  T* operator->() { return &value(); }
-  const T* operator->() const { return &value(); }
-  const StoreError& error() const { return std::get<StoreError>(state_); }
-
- private:
-  std::variant<T, StoreError> state_;
-};
+using StoreResult = Result<T, StoreError>;
 
 /// Success or a StoreError, for operations without a value.
-class StoreStatus {
- public:
-  StoreStatus() = default;
-  StoreStatus(StoreError e) : error_(std::move(e)), ok_(false) {}  // NOLINT: implicit by design
-  bool ok() const { return ok_; }
-  explicit operator bool() const { return ok_; }
-  const StoreError& error() const { return error_; }
-
- private:
-  StoreError error_;
-  bool ok_ = true;
-};
+using StoreStatus = BasicStatus<StoreError>;
 
 }  // namespace hotbed::server

@@ -27,12 +27,12 @@ struct Error {
   }
 };
 
-/// A value or an Error.
-template <typename T>
+/// A value or an error (an Error, or another error type such as the server store's).
+template <typename T, typename E = Error>
 class Result {
  public:
-  Result(T value) : state_(std::move(value)) {}      // NOLINT: implicit by design
-  Result(Error error) : state_(std::move(error)) {}  // NOLINT: implicit by design
+  Result(T value) : state_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(E error) : state_(std::move(error)) {}  // NOLINT: implicit by design
   bool ok() const { return std::holds_alternative<T>(state_); }
   explicit operator bool() const { return ok(); }
   T& value() { return std::get<T>(state_); }
@@ -41,23 +41,28 @@ class Result {
   const T& operator*() const { return value(); }
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
-  const Error& error() const { return std::get<Error>(state_); }
+  const E& error() const { return std::get<E>(state_); }
 
  private:
-  std::variant<T, Error> state_;
+  std::variant<T, E> state_;
 };
 
-/// Success or an Error, for operations without a value.
-struct Status {
-  Status() = default;
-  Status(Error e) : error_(std::move(e)), ok_(false) {}  // NOLINT: implicit by design
+/// Success or an error, for operations without a value.
+template <typename E>
+class BasicStatus {
+ public:
+  BasicStatus() = default;
+  BasicStatus(E e) : error_(std::move(e)), ok_(false) {}  // NOLINT: implicit by design
   bool ok() const { return ok_; }
   explicit operator bool() const { return ok_; }
-  const Error& error() const { return error_; }
+  const E& error() const { return error_; }
 
  private:
-  Error error_;
+  E error_;
   bool ok_ = true;
 };
+
+/// Success or an Error.
+using Status = BasicStatus<Error>;
 
 }  // namespace hotbed
