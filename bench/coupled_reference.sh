@@ -16,19 +16,27 @@ shift || true
 threads="${*:-1 2}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
+# The fluidization case with its random placement replaced by the packed start state.
+python3 - "$here/../cases/validation/reference_bed_fluidization.json" "$shared/packed.data" \
+  > "$work/case.json" <<'PY'
+import json, sys
+case = json.load(open(sys.argv[1]))
+case["particles"] = {"source": "PARTICLE_SOURCE_FILE", "file": {"path": sys.argv[2]}}
+case["settling"] = {"enabled": False}
+print(json.dumps(case))
+PY
 for dt in 5e-7 2e-6; do
   for t in $threads; do
-    "$cli" run "$here/../cases/validation/reference_bed_fluidization.json" -o "$work/run" \
-      --threads "$t" --json \
-      --set particles.source=PARTICLE_SOURCE_FILE --set "particles.file.path=$shared/packed.data" \
-      --set settling.enabled=false --set "numerics.duration_s=$duration" \
+    "$cli" run "$work/case.json" -o "$work/run" --threads "$t" --json \
+      --set "numerics.duration_s=$duration" \
       --set "numerics.dem_time_step_s=$dt" --set output.snapshot_interval_s=0 \
       --set output.checkpoint_interval_s=0 | tail -n 1 |
       python3 -c '
 import json, sys
 d = json.loads(sys.stdin.read()); dt, t, T = sys.argv[1:4]
-w = d["wall_seconds"]; g = d["gas_seconds"]; c = d["coupling_seconds"]
-print(f"{dt} {t} {w / float(T):.1f} {g / w:.3f} {c / w:.3f} {(w - g - c) / w:.3f} "
-      f"{d[\"particle_steps_per_s\"]:.3g}")' "$dt" "$t" "$duration"
+w, g, c = d["wall_seconds"], d["gas_seconds"], d["coupling_seconds"]
+rate = d["particle_steps_per_s"]
+print(f"{dt} {t} {w / float(T):.1f} {g / w:.3f} {c / w:.3f} {(w - g - c) / w:.3f} {rate:.3g}")
+' "$dt" "$t" "$duration"
   done
 done

@@ -4,9 +4,9 @@ the settled bed is fluidized with a rising and then a falling superficial veloci
 for --segment seconds, one `hotbed run` continued from the last one's checkpoint per velocity.
 Writes umf_curve.csv and umf_curve.png to OUT_DIR and prints the measured minimum fluidization
 velocity: where the fixed-bed branch of the falling curve (ΔP = a U + b U², fitted to the
-points below 90 % of the plateau) reaches the plateau (the mean ΔP above 0.45 m/s).
+points below 90 % of the plateau) reaches the plateau (the mean ΔP from 0.7 m/s up).
 
-usage: umf_curve.py HOTBED_CLI SOURCE_DIR OUT_DIR [--segment 0.15] [--threads 2]
+usage: umf_curve.py HOTBED_CLI SOURCE_DIR OUT_DIR [--segment 0.2] [--threads 2]
 Fails (exit 1) when the plateau is not within 10 % of the bed weight per area or the measured
 Umf is outside 0.1–0.6 m/s.
 """
@@ -21,8 +21,9 @@ import sys
 import h5py
 import numpy as np
 
-RISING = [0.05, 0.10, 0.15, 0.20, 0.25, 0.30, 0.35, 0.40, 0.50, 0.60]
-FALLING = [0.50, 0.40, 0.35, 0.30, 0.25, 0.20, 0.15, 0.10, 0.05]
+RISING = [0.05, 0.10, 0.20, 0.30, 0.35, 0.40, 0.45, 0.50, 0.55, 0.60, 0.70, 0.80, 0.90]
+FALLING = [0.80, 0.70, 0.60, 0.55, 0.50, 0.45, 0.40, 0.35, 0.30, 0.20, 0.10, 0.05]
+PLATEAU_FROM = 0.70  # m/s: the bed is fluidized from here on, rising and falling
 PAPER_UMF = 0.187   # m/s, the study's value
 WEN_YU_UMF = 0.189  # m/s, PHYSICS.md §8 (hot air, Sauter diameter 0.922 mm)
 SAUTER = 0.922e-3   # m
@@ -60,7 +61,7 @@ def main():
     parser.add_argument("cli")
     parser.add_argument("source")
     parser.add_argument("out")
-    parser.add_argument("--segment", type=float, default=0.15)
+    parser.add_argument("--segment", type=float, default=0.2)
     parser.add_argument("--threads", type=int, default=2)
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
@@ -86,7 +87,7 @@ def main():
         w.writerow(["superficial_velocity_m_per_s", "branch", "pressure_drop_pa", "bed_height_m"])
         w.writerows(rows)
 
-    plateau = float(np.mean([r[2] for r in rows if r[0] >= 0.45]))
+    plateau = float(np.mean([r[2] for r in rows if r[0] >= PLATEAU_FROM - 1e-9]))
     fixed = [(r[0], r[2]) for r in rows if r[1] == "falling" and r[2] < 0.9 * plateau]
     us = np.array([x[0] for x in fixed])
     dps = np.array([x[1] for x in fixed])
