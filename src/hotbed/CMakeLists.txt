@@ -27,6 +27,7 @@ hotbed_module(params DEPS hotbed_core)
 hotbed_module(particles DEPS hotbed_params)
 hotbed_module(neighbor DEPS hotbed_particles)
 hotbed_module(contact DEPS hotbed_params hotbed_particles hotbed_neighbor)
+hotbed_module(bridges DEPS hotbed_params)
 hotbed_module(bodies DEPS hotbed_particles)
 hotbed_module(gas DEPS hotbed_params Eigen3::Eigen)
 hotbed_module(io DEPS hotbed_particles hotbed_bodies hotbed_gas hdf5::hdf5_cpp hdf5::hdf5)
@@ -34,8 +35,9 @@ if(TARGET hotbed_proto)
   hotbed_module(case DEPS hotbed_params hotbed_proto)
 endif()
 hotbed_module(coupling DEPS hotbed_gas hotbed_particles hotbed_bodies)
+hotbed_module(energy DEPS hotbed_gas hotbed_coupling hotbed_particles)
 hotbed_module(stats DEPS hotbed_particles hotbed_contact hotbed_bodies hotbed_gas)
-hotbed_module(sim DEPS hotbed_io hotbed_stats hotbed_gas hotbed_coupling hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
+hotbed_module(sim DEPS hotbed_io hotbed_stats hotbed_gas hotbed_coupling hotbed_bridges hotbed_energy hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
                        hotbed_bodies hotbed_io spdlog::spdlog)
 
 add_library(hotbed_engine INTERFACE)

@@ -56,7 +56,7 @@ TEST(Xdmf, GasFieldsFormASecondCollectionOnARectilinearMesh) {
             std::string::npos);                                    // x nodes from 0
   EXPECT_NE(text.find(" 0.012</DataItem>"), std::string::npos);    // … to the width
   EXPECT_NE(text.find(">0 0.001</DataItem>"), std::string::npos);  // y nodes
-  EXPECT_NE(text.find("Dimensions=\"32 3\""), std::string::npos);          // cell vectors
+  EXPECT_NE(text.find("Dimensions=\"32 3\""), std::string::npos);  // cell vectors
   // Without gas there is no gas collection at all.
   const std::vector<XdmfSnapshot> dem_only{{0, 0.0, 10, {}}};
   EXPECT_EQ(results_xdmf(dem_only, "results.h5").find("3DRectMesh"), std::string::npos);

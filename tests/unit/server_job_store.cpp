@@ -17,8 +17,8 @@
 #include <thread>
 #include <vector>
 
-#include "server/store/job_store.h"
 #include "hotbed/core/sha256.h"
+#include "server/store/job_store.h"
 
 namespace hotbed::server {
 namespace {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -30,10 +31,17 @@ namespace {
 
 constexpr const char* kOwner = "alice";
 
+// `value` as JSON reads it back (std::to_string would print 5e-7 as 0.000000).
+std::string exact(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
 // Two spheres colliding head on (cases/validation/two_sphere_collision.json), everything but
 // contact switched off. `walls` keeps them in the box for long runs.
 std::string sphere_case(double duration_s, double stats_interval_s, double checkpoint_interval_s,
-                        bool walls, bool energy = false) {
+                        bool walls, double dem_time_step_s = 5e-7) {
   const std::string wall = walls ? "true" : "false";
   return R"({
   "name": "two_spheres", "seed": 1,
@@ -55,10 +63,10 @@ std::string sphere_case(double duration_s, double stats_interval_s, double check
   "contact": { "normal_stiffness_n_per_m": 800, "restitution": 0.9, "friction": 0.3 },
   "gravity": { "enabled": false },
   "gas": { "enabled": false },
-  "energy": { "enabled": )" +
-         (energy ? "true" : "false") + R"( },
+  "energy": { "enabled": false },
   "bridges": { "enabled": false },
-  "numerics": { "dem_time_step_s": 5e-7, "cfd_time_step_s": 1e-4, "duration_s": )" +
+  "numerics": { "dem_time_step_s": )" +
+         exact(dem_time_step_s) + R"(, "cfd_time_step_s": 1e-4, "duration_s": )" +
          std::to_string(duration_s) + R"( },
   "settling": { "enabled": false },
   "output": { "stats_interval_s": )" +
@@ -328,13 +336,14 @@ TEST_F(WorkerPoolTest, APlainStopLetsTheRunningJobFinishAndClaimsNoMore) {
 }
 
 TEST_F(WorkerPoolTest, ACaseTheEngineRefusesFailsWithTheFieldNamed) {
-  const std::string gas = submit(sphere_case(0.001, 1e-4, 0, false, /*energy=*/true));
+  // A DEM step beyond the stability limit 2/ω0: the engine's validation refuses it.
+  const std::string gas = submit(sphere_case(0.001, 1e-4, 0, false, /*dem_time_step_s=*/1e-4));
   const std::string typo = submit(R"({"name": "x", "numerics": {"duration_ss": 1}})");
   auto pool = make_pool();
   pool->start();
   ASSERT_TRUE(wait_end(gas, JobState::kFailed));
   ASSERT_TRUE(wait_end(typo, JobState::kFailed));
-  EXPECT_NE(get(gas).error.find("energy.enabled"), std::string::npos) << get(gas).error;
+  EXPECT_NE(get(gas).error.find("numerics.dem_time_step_s"), std::string::npos) << get(gas).error;
   EXPECT_NE(get(typo).error.find("duration_ss"), std::string::npos) << get(typo).error;
   for (const auto& id : {gas, typo}) {
     const Decoded d = events(id);

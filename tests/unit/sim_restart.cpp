@@ -166,16 +166,3 @@ TEST(Restart, InvalidCaseIsRefusedWithItsFields) {
       << result.error().to_string();
   EXPECT_NE(result.error().to_string().find("5000"), std::string::npos);
 }
-
-TEST(Restart, PartsNotYetBuiltAreRefusedByName) {
-  params::CaseParams p = small_case(0.001);
-  p.energy.enabled = true;
-  p.bridges.enabled = true;
-  const fs::path dir = fresh_dir("unbuilt");
-  auto result = run_case(p, dir);
-  ASSERT_FALSE(result.ok());
-  ASSERT_EQ(result.error().fields.size(), 2u);
-  EXPECT_EQ(result.error().fields[0].field, "energy.enabled");
-  EXPECT_EQ(result.error().fields[1].field, "bridges.enabled");
-  EXPECT_FALSE(fs::exists(dir / "results.h5")) << "nothing is written for a refused case";
-}

@@ -8,6 +8,8 @@ void PairHistory::reset(std::size_t entries) {
   shear.assign(entries, Vec3::Zero());
   contact_time.assign(entries, 0.0);
   touching.assign(entries, 0);
+  neck_squared.assign(entries, 0.0);
+  delta_max.assign(entries, 0.0);
 }
 
 void PairHistory::remap(const std::vector<std::int64_t>& old_offsets,
@@ -34,6 +36,8 @@ void PairHistory::remap(const std::vector<std::int64_t>& old_offsets,
         next.shear[target] = sign * shear[k];
         next.contact_time[target] = contact_time[k];
         next.touching[target] = 1;
+        next.neck_squared[target] = neck_squared[k];
+        next.delta_max[target] = delta_max[k];
         break;
       }
     }

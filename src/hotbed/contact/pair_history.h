@@ -2,7 +2,8 @@
 // Per-pair contact state, stored entry by entry beside the Verlet list (DESIGN.md §3) and
 // carried across neighbour rebuilds: a pair keeps its history as long as it stays in contact.
 // Fields: shear — tangential displacement δt [m]; contact_time — time in contact [s];
-// touching — 1 while the spheres overlap.
+// touching — 1 while the spheres overlap; with solid bridges (bridges/bridge_lifecycle.h)
+// neck_squared — the bridge's neck x² [m²] and delta_max — the largest overlap so far [m].
 
 #include <cstdint>
 #include <span>
@@ -18,6 +19,8 @@ class PairHistory {
   std::vector<Vec3> shear;
   std::vector<double> contact_time;
   std::vector<std::uint8_t> touching;
+  std::vector<double> neck_squared;
+  std::vector<double> delta_max;
 
   std::size_t size() const { return touching.size(); }
 
@@ -36,6 +39,8 @@ class PairHistory {
     shear[k] = Vec3::Zero();
     contact_time[k] = 0.0;
     touching[k] = 0;
+    neck_squared[k] = 0.0;
+    delta_max[k] = 0.0;
   }
 
   /// Visits every field with its name (for checkpoints).
@@ -44,6 +49,8 @@ class PairHistory {
     visit("shear", std::span<Vec3>(shear));
     visit("contact_time", std::span<double>(contact_time));
     visit("touching", std::span<std::uint8_t>(touching));
+    visit("neck_squared", std::span<double>(neck_squared));
+    visit("delta_max", std::span<double>(delta_max));
   }
 };
 

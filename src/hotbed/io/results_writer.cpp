@@ -351,6 +351,8 @@ Result<XdmfGasGrid> ResultsWriter::write_gas_fields(const std::string& group,
 
 Status ResultsWriter::finish(const RunSummary& summary) {
   if (Status s = check_open(); !s.ok()) return s;
+  for (const auto& [name, value] : summary.attributes)
+    if (Status s = file_.set_attribute("/", name, value); !s.ok()) return s;
   return in_order(
       [&] { return file_.set_attribute("/", "wall_seconds", summary.wall_seconds); },
       [&] { return file_.set_attribute("/", "particle_steps", summary.particle_steps); },

@@ -48,6 +48,8 @@ struct RunSummary {
   double wall_seconds = 0.0;        ///< wall-clock duration [s]
   std::int64_t particle_steps = 0;  ///< particles × DEM steps done
   std::string status;               ///< final job state as spelled in the proto, e.g. SUCCEEDED
+  /// More root attributes (name, value), e.g. the energy accounting of a case with heat.
+  std::vector<std::pair<std::string, double>> attributes = {};
 };
 
 /// One column of a stats frame: its dataset name under /timeseries/ and its value. A float

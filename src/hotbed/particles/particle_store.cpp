@@ -24,6 +24,9 @@ std::size_t ParticleStore::add(const Vec3& x, const Vec3& v, const Vec3& w, doub
   gas_velocity.push_back(Vec3::Zero());
   velocity_sum.push_back(Vec3::Zero());
   drag_coefficient.push_back(0.0);
+  heat_coefficient.push_back(0.0);
+  gas_temperature.push_back(0.0);
+  heat_sum.push_back(0.0);
   return radius.size() - 1;
 }
 
@@ -42,6 +45,9 @@ void ParticleStore::resize(std::size_t n) {
   gas_velocity.resize(n, Vec3::Zero());
   velocity_sum.resize(n, Vec3::Zero());
   drag_coefficient.resize(n, 0.0);
+  heat_coefficient.resize(n, 0.0);
+  gas_temperature.resize(n, 0.0);
+  heat_sum.resize(n, 0.0);
   const std::size_t old = id.size();
   id.resize(n);
   for (std::size_t i = old; i < n; ++i) id[i] = static_cast<std::int32_t>(i);

@@ -9,7 +9,10 @@
 // I = (2/5) m r² [kg m²], temperature [K], material index, body (−1: free sphere, else the
 // index of its rigid agglomerate in BodyStore). With gas, the drag of the current CFD step
 // (coupling/drag_coupling.h): drag_coefficient c [kg/s], gas_velocity U at the sphere [m/s] and
-// velocity_sum Σ v Δt over the step's DEM sub-steps [m].
+// velocity_sum Σ v Δt over the step's DEM sub-steps [m]. With the energy equation, the heat
+// exchange of the current CFD step (energy/heat_coupling.h): heat_coefficient h A [W/K],
+// gas_temperature T_g at the sphere [K] and heat_sum, the heat the sphere took from the gas
+// over the step's DEM sub-steps [J].
 
 #include <cstddef>
 #include <cstdint>
@@ -37,6 +40,9 @@ class ParticleStore {
   std::vector<Vec3> gas_velocity;
   std::vector<Vec3> velocity_sum;
   std::vector<double> drag_coefficient;
+  std::vector<double> heat_coefficient;
+  std::vector<double> gas_temperature;
+  std::vector<double> heat_sum;
 
   std::size_t size() const { return radius.size(); }
 
@@ -60,6 +66,9 @@ class ParticleStore {
     visit("inertia", std::span<double>(inertia));
     visit("temperature", std::span<double>(temperature));
     visit("drag_coefficient", std::span<double>(drag_coefficient));
+    visit("heat_coefficient", std::span<double>(heat_coefficient));
+    visit("gas_temperature", std::span<double>(gas_temperature));
+    visit("heat_sum", std::span<double>(heat_sum));
     visit("material", std::span<std::int32_t>(material));
     visit("body", std::span<std::int32_t>(body));
     visit("id", std::span<std::int32_t>(id));

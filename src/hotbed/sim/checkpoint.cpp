@@ -132,7 +132,13 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.set_attribute("/", "step", state.step), f.set_attribute("/", "time", state.time),
           f.set_attribute("/", "frames_written", state.frames_written),
           f.set_attribute("/", "snapshots_written", state.snapshots_written),
-          f.set_attribute("/", "merge_energy_loss", state.merge_energy_loss)})
+          f.set_attribute("/", "merge_energy_loss", state.merge_energy_loss),
+          f.set_attribute("/", "sintered_pairs", state.sintered_pairs),
+          f.set_attribute("/", "energy_inflow_j", state.energy_ledger.inflow_j),
+          f.set_attribute("/", "energy_outflow_j", state.energy_ledger.outflow_j),
+          f.set_attribute("/", "energy_to_particles_j", state.energy_ledger.to_particles_j),
+          f.set_attribute("/", "gas_enthalpy_start_j", state.gas_enthalpy_start),
+          f.set_attribute("/", "particle_enthalpy_start_j", state.particle_enthalpy_start)})
       if (!s.ok()) return s;
     for (const Status& s :
          {write_fields(f, "/particles", state.particles), write_fields(f, "/bodies", state.bodies),
@@ -144,6 +150,10 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
                   std::span<const Vec3>(state.neighbors.positions_at_build())),
           f.write("/walls/shear", std::span<const Vec3>(state.wall_shear)),
           f.write("/walls/touching", std::span<const std::uint8_t>(state.wall_touching)),
+          f.write("/pending/ended_contact_times",
+                  std::span<const double>(state.ended_contact_times)),
+          f.write("/pending/judged_cohesion", std::span<const double>(state.judged_cohesion)),
+          f.write("/pending/judged_repulsion", std::span<const double>(state.judged_repulsion)),
           write_gas(f, state)})
       if (!s.ok()) return s;
     if (Status s = f.close(); !s.ok()) return s;
@@ -167,11 +177,13 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
   auto frames = f.read_attribute<std::int64_t>("/", "frames_written");
   auto snapshots = f.read_attribute<std::int64_t>("/", "snapshots_written");
   auto merge_loss = f.read_attribute<double>("/", "merge_energy_loss");
+  auto sintered = f.read_attribute<std::int64_t>("/", "sintered_pairs");
   for (const Error* e :
        {case_json.ok() ? nullptr : &case_json.error(), threads.ok() ? nullptr : &threads.error(),
         step.ok() ? nullptr : &step.error(), time.ok() ? nullptr : &time.error(),
         frames.ok() ? nullptr : &frames.error(), snapshots.ok() ? nullptr : &snapshots.error(),
-        merge_loss.ok() ? nullptr : &merge_loss.error()})
+        merge_loss.ok() ? nullptr : &merge_loss.error(),
+        sintered.ok() ? nullptr : &sintered.error()})
     if (e) return *e;
   info.case_json = *case_json;
   info.threads = static_cast<int>(*threads);
@@ -180,6 +192,17 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
   state.frames_written = *frames;
   state.snapshots_written = *snapshots;
   state.merge_energy_loss = *merge_loss;
+  state.sintered_pairs = *sintered;
+  for (auto [name, target] :
+       {std::pair{"energy_inflow_j", &state.energy_ledger.inflow_j},
+        std::pair{"energy_outflow_j", &state.energy_ledger.outflow_j},
+        std::pair{"energy_to_particles_j", &state.energy_ledger.to_particles_j},
+        std::pair{"gas_enthalpy_start_j", &state.gas_enthalpy_start},
+        std::pair{"particle_enthalpy_start_j", &state.particle_enthalpy_start}}) {
+    auto value = f.read_attribute<double>("/", name);
+    if (!value.ok()) return value.error();
+    *target = *value;
+  }
 
   auto n = length_of(f, "/particles/radius");
   auto n_bodies = length_of(f, "/bodies/mass");
@@ -216,6 +239,13 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
     return Error{path.string() + ": inconsistent checkpoint (list, history and particles differ)"};
   if (Status s = state.bodies.check(state.particles); !s.ok()) return s.error();
   if (Status s = read_gas(f, state); !s.ok()) return s.error();
+  for (auto [name, target] : {std::pair{"/pending/ended_contact_times", &state.ended_contact_times},
+                              std::pair{"/pending/judged_cohesion", &state.judged_cohesion},
+                              std::pair{"/pending/judged_repulsion", &state.judged_repulsion}}) {
+    auto values = f.read<double>(name);
+    if (!values.ok()) return values.error();
+    *target = std::move(*values);
+  }
   return info;
 }
 

@@ -2,12 +2,16 @@
 // checkpoint.h5: every evolving quantity of a run (DESIGN.md §3), so that a restart reproduces
 // the uninterrupted run bit for bit for the same thread count. Layout:
 //   /           attrs: hotbed_version, case_json, threads, step, time, frames_written,
-//                      snapshots_written, merge_energy_loss
+//                      snapshots_written, merge_energy_loss, sintered_pairs, the energy
+//                      ledger (energy_inflow_j, energy_outflow_j, energy_to_particles_j) and
+//                      the enthalpies at gas-on (gas_/particle_enthalpy_start_j)
 //   /particles/ one dataset per ParticleStore field
 //   /bodies/    one dataset per BodyStore field
 //   /neighbors/ offsets, neighbors, positions_at_build (the Verlet list as built)
 //   /pairs/     PairHistory fields, aligned with /neighbors/neighbors
 //   /walls/     shear (n·5 × 3), touching
+//   /pending/   ended_contact_times, judged_cohesion, judged_repulsion: what the next stats
+//               frame's distributions will count (since the last frame)
 //   /gas/       with gas: u, w, pressure, voidage, voidage_old, temperature (attrs nx, nz)
 // The file is written beside its final name and renamed, so a crash mid-write leaves the
 // previous checkpoint intact.

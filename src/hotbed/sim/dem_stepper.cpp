@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hotbed/bodies/multisphere_merge.h"
 #include "hotbed/bodies/rigid_integration.h"
 #include "hotbed/contact/normal_spring_dashpot.h"
 #include "hotbed/contact/plane_contact.h"
@@ -28,6 +29,7 @@ int range_begin(const neighbor::VerletList& list, int t, int threads) {
 
 DemStepper::DemStepper(const params::CaseParams& p, int threads)
     : model_(contact::make_contact_model(p.contact)),
+      bridges_(p),
       walls_(contact::make_walls(p.geometry)),
       gravity_(p.gravity.enabled ? p.gravity.acceleration : Vec3::Zero()),
       dt_(p.numerics.dem_time_step),
@@ -58,14 +60,55 @@ void DemStepper::prepare(SimulationState& s) {
   s.wall_shear = wall_shear;
 }
 
-void DemStepper::step(SimulationState& s, ParticleForcing* forcing) {
+Status DemStepper::step(SimulationState& s, ParticleForcing* forcing) {
   team_ = threads_for(s.particles.size(), threads_);
   const bool moved_far = integrate_first_half(s);
   if (moved_far) rebuild_neighbors(s);
-  compute_pair_forces(s);
+  compute_pair_forces(s, true);
   finish_forces_and_integrate(s, true, forcing);
   ++s.step;
   s.time = static_cast<double>(s.step) * dt_;
+  return finish_bridges(s);
+}
+
+std::vector<double> DemStepper::bridge_cohesion(const SimulationState& s) const {
+  std::vector<double> forces;
+  const auto& list = s.neighbors;
+  for (int i = 0; i < list.particles(); ++i) {
+    const auto neighbors = list.neighbors_of(i);
+    for (std::size_t m = 0; m < neighbors.size(); ++m) {
+      const std::int64_t k = list.offset(i) + static_cast<std::int64_t>(m);
+      if (s.pairs.touching[k] && s.pairs.neck_squared[k] > 0.0)
+        forces.push_back(bridges_.cohesion(s.pairs, k, s.particles, i, neighbors[m]));
+    }
+  }
+  return forces;
+}
+
+Status DemStepper::finish_bridges(SimulationState& s) {
+  auto& p = s.particles;
+  bool merged = false;
+  for (std::size_t r = 0; r < ranges_.size(); ++r) {
+    s.ended_contact_times.insert(s.ended_contact_times.end(), ended_[r].begin(), ended_[r].end());
+    for (const bridges::Judgement& j : judged_[r]) {
+      s.judged_cohesion.push_back(j.f_coh);
+      s.judged_repulsion.push_back(j.f_rep_max);
+    }
+    for (const SinterEvent& e : sinters_[r]) {
+      if (p.body[e.i] >= 0 && p.body[e.i] == p.body[e.j]) continue;  // joined earlier this step
+      auto m = bodies::merge(s.bodies, p, e.i, e.j);
+      if (!m.ok())
+        return Error{"sintering spheres " + std::to_string(p.id[e.i]) + " and " +
+                     std::to_string(p.id[e.j]) + " at t = " + std::to_string(s.time) +
+                     " s: " + m.error().message};
+      s.merge_energy_loss += m->energy_lost;
+      ++s.sintered_pairs;
+      merged = true;
+    }
+  }
+  // The next half kick of the new bodies needs their force and torque.
+  if (merged) bodies::gather_forces(s.bodies, p);
+  return {};
 }
 
 bool DemStepper::integrate_first_half(SimulationState& s) {
@@ -124,7 +167,7 @@ std::vector<std::int32_t> DemStepper::sort_spatially(SimulationState& s) const {
 }
 
 void DemStepper::compute_forces(SimulationState& s) {
-  compute_pair_forces(s);
+  compute_pair_forces(s, false);
   finish_forces_and_integrate(s, false, nullptr);
 }
 
@@ -142,6 +185,9 @@ void DemStepper::update_ranges(const neighbor::VerletList& list) {
     for (int i = range.begin; i < range.end; ++i)
       for (int j : list.neighbors_of(i)) range.j_end = std::max(range.j_end, j + 1);
   }
+  ended_.resize(team_);
+  judged_.resize(team_);
+  sinters_.resize(team_);
   for (auto& b : force_buffers_) b.resize(list.particles());
   for (auto& b : torque_buffers_) b.resize(list.particles());
   ranges_list_builds_ = list.builds();
@@ -149,7 +195,7 @@ void DemStepper::update_ranges(const neighbor::VerletList& list) {
   ranges_particles_ = list.particles();
 }
 
-void DemStepper::compute_pair_forces(SimulationState& s) {
+void DemStepper::compute_pair_forces(SimulationState& s, bool advance) {
   auto& p = s.particles;
   const auto& list = s.neighbors;
   auto& h = s.pairs;
@@ -162,6 +208,13 @@ void DemStepper::compute_pair_forces(SimulationState& s) {
     const ForceRange range = ranges_[r];
     Vec3* force = r == 0 ? p.force.data() : force_buffers_[r - 1].data();
     Vec3* torque = r == 0 ? p.torque.data() : torque_buffers_[r - 1].data();
+    std::vector<double>& ended = ended_[r];
+    std::vector<bridges::Judgement>& judged = judged_[r];
+    std::vector<SinterEvent>& sinters = sinters_[r];
+    ended.clear();
+    judged.clear();
+    sinters.clear();
+    const bool bridges = advance && bridges_.enabled();
     std::fill(force + range.begin, force + range.j_end, Vec3::Zero());
     std::fill(torque + range.begin, torque + range.j_end, Vec3::Zero());
     const int begin = range.begin;
@@ -178,8 +231,19 @@ void DemStepper::compute_pair_forces(SimulationState& s) {
         const Vec3 d = p.position[j] - xi;
         const double sum_r = ri + p.radius[j];
         const double dist2 = d.squaredNorm();
-        if (dist2 >= sum_r * sum_r || (body_i >= 0 && body_i == p.body[j])) {
-          if (h.touching[k]) h.clear(k);
+        const bool same_body = body_i >= 0 && body_i == p.body[j];
+        if (dist2 >= sum_r * sum_r || same_body) {
+          if (h.touching[k]) {
+            if (advance && !same_body) {
+              ended.push_back(h.contact_time[k]);
+              if (bridges) {  // the overlap returned to zero: sinter or break
+                const bridges::Judgement judgement = bridges_.at_separation(h, k, p, i, j);
+                if (judgement.outcome != bridges::BridgeOutcome::kNone) judged.push_back(judgement);
+                if (judgement.outcome == bridges::BridgeOutcome::kSinter) sinters.push_back({i, j});
+              }
+            }
+            h.clear(k);
+          }
           continue;
         }
         const double inv_dist = 1.0 / std::sqrt(dist2);
@@ -191,8 +255,20 @@ void DemStepper::compute_pair_forces(SimulationState& s) {
             p.velocity[j], p.angular_velocity[i], p.angular_velocity[j], m_eff, dt_, h.shear[k]);
         h.touching[k] = 1;
         h.contact_time[k] += dt_;
-        force[i] += c.force_on_i;
-        force[j] -= c.force_on_i;
+        Vec3 f = c.force_on_i;
+        if (bridges) {
+          // The bridge pulls i towards j (normal points from i to j).
+          f += bridges_.in_contact(h, k, p, i, j, sum_r - dist, dt_) * normal;
+          if (bridges_.continuous()) {
+            const bridges::Judgement now = bridges_.during_contact(h, k, p, i, j, sum_r - dist);
+            if (now.outcome == bridges::BridgeOutcome::kSinter) {
+              judged.push_back(now);
+              sinters.push_back({i, j});
+            }
+          }
+        }
+        force[i] += f;
+        force[j] -= f;
         torque[i] += c.torque_on_i;
         torque[j] += c.torque_on_j;
       }

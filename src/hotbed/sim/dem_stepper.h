@@ -15,8 +15,10 @@
 
 #include "hotbed/contact/contact_model.h"
 #include "hotbed/contact/walls.h"
+#include "hotbed/core/error.h"
 #include "hotbed/core/vec3.h"
 #include "hotbed/params/case_params.h"
+#include "hotbed/sim/bridge_contacts.h"
 #include "hotbed/sim/simulation_state.h"
 
 namespace hotbed::sim {
@@ -36,14 +38,19 @@ class DemStepper {
 
   /// Builds the neighbour list and the forces of the current positions (before the first step).
   void prepare(SimulationState& s);
-  /// Advances one DEM step; `forcing`, when given, adds its forces to this step's.
-  void step(SimulationState& s, ParticleForcing* forcing = nullptr);
+  /// Advances one DEM step; `forcing`, when given, adds its forces to this step's. With solid
+  /// bridges, the pairs judged sintered in the step are merged into one body at its end; an
+  /// Error only for a merge that fails (a bug, not physics), the step itself being done.
+  Status step(SimulationState& s, ParticleForcing* forcing = nullptr);
 
   /// Threads worth using for `particles` spheres: below kMinParticlesPerThread spheres per
   /// thread the synchronisation of a step costs more than the thread saves. A pure function of
   /// the case and the request, so runs stay reproducible.
   static int threads_for(std::size_t particles, int requested);
   static constexpr std::size_t kMinParticlesPerThread = 1000;
+
+  /// f_coh = π x² σ [N] of every touching contact with a bridge, in list order.
+  std::vector<double> bridge_cohesion(const SimulationState& s) const;
 
   double time_step() const { return dt_; }
   int threads() const { return threads_; }
@@ -55,9 +62,14 @@ class DemStepper {
   void rebuild_neighbors(SimulationState& s);
   /// Reorders the spheres (and everything indexed by sphere); returns new_of_old.
   std::vector<std::int32_t> sort_spatially(SimulationState& s) const;
-  /// Pair, wall and gravity forces for the current positions (no kick).
+  /// Pair, wall and gravity forces for the current positions (no kick, no history change
+  /// that lasts, no bridges).
   void compute_forces(SimulationState& s);
-  void compute_pair_forces(SimulationState& s);
+  /// Sphere–sphere forces; `advance` (a real step) also grows and judges bridges and records
+  /// the contacts that ended.
+  void compute_pair_forces(SimulationState& s, bool advance);
+  /// Hands the step's judged contacts to the state and merges the sintered pairs.
+  Status finish_bridges(SimulationState& s);
   /// Sums the thread buffers, adds walls, gravity and `forcing`, and with `kick` the second
   /// half kick.
   void finish_forces_and_integrate(SimulationState& s, bool kick, ParticleForcing* forcing);
@@ -66,6 +78,7 @@ class DemStepper {
   void add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const;
 
   contact::ContactModel model_;
+  BridgeContacts bridges_;
   contact::WallSet walls_;
   Vec3 gravity_;
   double dt_;
@@ -84,6 +97,11 @@ class DemStepper {
   // Force and torque buffers of ranges 1..T−1; range 0 writes into the particle store.
   std::vector<std::vector<Vec3>> force_buffers_;
   std::vector<std::vector<Vec3>> torque_buffers_;
+  // What each range saw this step: contacts that ended (their duration [s]), bridges judged,
+  // pairs to sinter; handed to the state in range order (deterministic).
+  std::vector<std::vector<double>> ended_;
+  std::vector<std::vector<bridges::Judgement>> judged_;
+  std::vector<std::vector<SinterEvent>> sinters_;
 };
 
 }  // namespace hotbed::sim

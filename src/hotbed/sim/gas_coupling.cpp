@@ -10,7 +10,23 @@ GasCoupling::GasCoupling(const params::CaseParams& p)
       drag_(solver_.grid(), solver_.properties().density, solver_.properties().viscosity,
             p.gas.drag, p.gas.voidage_floor),
       cfd_dt_(p.numerics.cfd_time_step),
-      dem_dt_(p.numerics.dem_time_step) {}
+      dem_dt_(p.numerics.dem_time_step) {
+  if (!p.energy.enabled) return;
+  energy_.emplace(p);
+  std::vector<double> heat_capacity;
+  for (const params::MaterialParams& m : p.materials) heat_capacity.push_back(m.heat_capacity);
+  const gas::GasProperties& g = solver_.properties();
+  heat_.emplace(solver_.grid(), g.density, g.viscosity, g.conductivity, g.heat_capacity,
+                p.energy.nusselt, p.gas.voidage_floor, std::move(heat_capacity));
+}
+
+double GasCoupling::particle_enthalpy(const SimulationState& s) const {
+  double h = 0.0;
+  const auto& p = s.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    h += p.mass[i] * heat_->particle_heat_capacity()[p.material[i]] * p.temperature[i];
+  return h;
+}
 
 void GasCoupling::allocate(SimulationState& s) const {
   s.gas = solver_.initial_field();
@@ -30,11 +46,19 @@ Status GasCoupling::gas_step(SimulationState& s, bool first) {
     // The bed as it is: no ∂ε/∂t from the settling phase, drag of the gas at rest.
     s.gas.voidage_old = s.gas.voidage;
     drag_.freeze(s.gas, s.particles);
+    if (energy_) {  // the energy accounting starts from the bed as the gas first sees it
+      s.gas_enthalpy_start = energy_->gas_enthalpy(s.gas);
+      s.particle_enthalpy_start = particle_enthalpy(s);
+    }
   }
   const gas::MomentumExchange exchange = drag_.exchange(s.particles, first ? 0.0 : cfd_dt_);
+  // The heat the spheres took since the last freeze (none before the first).
+  const std::vector<double> uptake =
+      heat_ ? heat_->heat_uptake(s.particles, cfd_dt_) : std::vector<double>{};
   coupling_seconds_ += timer.seconds();
   timer.reset();
-  const Status solved = solver_.step(s.gas, exchange, cfd_dt_);
+  Status solved = solver_.step(s.gas, exchange, cfd_dt_);
+  if (solved.ok() && energy_) solved = energy_->step(s.gas, uptake, cfd_dt_);
   gas_seconds_ += timer.seconds();
   timer.reset();
   if (Status st = solved; !st.ok()) {
@@ -42,6 +66,7 @@ Status GasCoupling::gas_step(SimulationState& s, bool first) {
                  st.error().fields};
   }
   drag_.freeze(s.gas, s.particles);
+  if (heat_) heat_->freeze(s.gas, s.particles);  // after the drag's: it uses the frozen U
   coupling_seconds_ += timer.seconds();
   return {};
 }
@@ -49,6 +74,7 @@ Status GasCoupling::gas_step(SimulationState& s, bool first) {
 void GasCoupling::add_forces(particles::ParticleStore& p) {
   WallTimer timer;
   drag_.add_drag(p, dem_dt_);
+  if (heat_) heat_->add_heat(p, dem_dt_);
   coupling_seconds_ += timer.seconds();
 }
 

@@ -13,6 +13,8 @@
 #include "hotbed/sim/checkpoint.h"
 #include "hotbed/sim/dem_stepper.h"
 #include "hotbed/sim/gas_coupling.h"
+#include "hotbed/stats/log_histogram.h"
+#include "hotbed/stats/temperature_profiles.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -72,6 +74,8 @@ io::TimeseriesRow dem_columns(const stats::FrameStats& f, double merge_energy_lo
 
 io::TimeseriesRow timeseries_row(const stats::FrameStats& f, double merge_energy_loss) {
   io::TimeseriesRow row = dem_columns(f, merge_energy_loss);
+  if (f.bridges) row.add("bridges", *f.bridges).add("sintered_pairs", f.sintered_pairs);
+  if (f.gas_outlet_temperature) row.add("gas_outlet_temperature", *f.gas_outlet_temperature);
   if (f.bed)
     row.add("pressure_drop", f.bed->pressure_drop)
         .add("pressure_drop_ratio", f.bed->pressure_drop_ratio)
@@ -113,6 +117,14 @@ class Runner {
   Status advance();
   /// The frame's fluidization statistics, in a case with gas.
   std::optional<stats::BedStats> bed_stats();
+  /// The energy accounting of a case with heat, as results.h5 root attributes [J]: enthalpy in
+  /// through the distributor and out through the outlet, heat to the particles, the heat they
+  /// took in the current CFD step (which the gas gives up in the next one), and the change of
+  /// the gas and particle enthalpies since gas-on: in − out = both changes − pending.
+  std::vector<std::pair<std::string, double>> energy_accounting() const;
+  /// contact_time (contacts ended since the last frame), and with bridges cohesion_force (the
+  /// bridged contacts now, `cohesion`) and repulsion_force (f_rep,max of those judged since).
+  Status write_contact_distributions(const std::vector<double>& cohesion);
 
   const params::CaseParams& p_;
   const RunOptions& options_;
@@ -159,6 +171,7 @@ Status Runner::start_from_checkpoint() {
                    ": the checkpoint holds no gas field on this case's grid (gas.cells_x " +
                    std::to_string(grid.nx) + ", gas.cells_z " + std::to_string(grid.nz) + ")"};
     state_.gas.grid = grid;
+    if (gas_->has_energy()) gas_->restore_ledger(state_.energy_ledger);
   }
   const std::size_t n = state_.particles.size();
   if (DemStepper::threads_for(n, info->threads) != DemStepper::threads_for(n, threads_))
@@ -180,6 +193,14 @@ Status Runner::emit_frame() {
   f.step = state_.step;
   f.phase = phase();
   f.bed = bed_stats();
+  if (gas_) f.gas_outlet_temperature = stats::gas_outlet_temperature(state_.gas);
+  std::vector<double> cohesion;
+  if (p_.bridges.enabled) {
+    cohesion = stepper_.bridge_cohesion(state_);
+    f.bridges = static_cast<std::int64_t>(cohesion.size());
+    f.sintered_pairs = state_.sintered_pairs;
+  }
+  if (Status s = write_contact_distributions(cohesion); !s.ok()) return s;
   if (Status s = results_->append_timeseries(timeseries_row(f, state_.merge_energy_loss)); !s.ok())
     return s;
   if (f.bed) {
@@ -187,6 +208,14 @@ Status Runner::emit_frame() {
     std::vector<double> z(g.nz);
     for (int k = 0; k < g.nz; ++k) z[k] = g.cell_z(k);
     if (Status s = results_->append_profile("voidage", z, f.bed->voidage_profile); !s.ok())
+      return s;
+    if (Status s = results_->append_profile("gas_temperature", z,
+                                            stats::gas_temperature_profile(state_.gas));
+        !s.ok())
+      return s;
+    if (Status s = results_->append_profile(
+            "particle_temperature", z, stats::particle_temperature_profile(g, state_.particles));
+        !s.ok())
       return s;
   }
   const auto edges = stats::agglomerate_size_edges(p_.output.agglomerate_size_bins);
@@ -212,6 +241,45 @@ Status Runner::emit_frame() {
   return {};
 }
 
+Status Runner::write_contact_distributions(const std::vector<double>& cohesion) {
+  const int bins = p_.output.log_bins;
+  const auto times = stats::log_bin_edges(stats::kContactTimeLow, stats::kContactTimeHigh, bins);
+  if (Status s = results_->append_distribution(
+          "contact_time", times, stats::log_histogram(state_.ended_contact_times, times));
+      !s.ok())
+    return s;
+  if (p_.bridges.enabled) {
+    const auto forces = stats::log_bin_edges(stats::kForceLow, stats::kForceHigh, bins);
+    if (Status s = results_->append_distribution("cohesion_force", forces,
+                                                 stats::log_histogram(cohesion, forces));
+        !s.ok())
+      return s;
+    if (Status s = results_->append_distribution(
+            "repulsion_force", forces, stats::log_histogram(state_.judged_repulsion, forces));
+        !s.ok())
+      return s;
+  }
+  // What was counted belongs to this frame.
+  state_.ended_contact_times.clear();
+  state_.judged_cohesion.clear();
+  state_.judged_repulsion.clear();
+  return {};
+}
+
+std::vector<std::pair<std::string, double>> Runner::energy_accounting() const {
+  const energy::EnergyLedger& ledger = gas_->ledger();
+  // Heat the spheres took in the current CFD step, not yet handed to the gas.
+  double pending = 0.0;
+  for (double q : state_.particles.heat_sum) pending += q;
+  return {{"enthalpy_in_j", ledger.inflow_j},
+          {"enthalpy_out_j", ledger.outflow_j},
+          {"heat_to_particles_j", ledger.to_particles_j + pending},
+          {"heat_pending_j", pending},
+          {"gas_enthalpy_change_j", gas_->gas_enthalpy(state_) - state_.gas_enthalpy_start},
+          {"particle_enthalpy_change_j",
+           gas_->particle_enthalpy(state_) - state_.particle_enthalpy_start}};
+}
+
 std::optional<stats::BedStats> Runner::bed_stats() {
   if (!gas_) return std::nullopt;
   // While the gas is off the voidage is deposited for the statistics alone.
@@ -223,10 +291,11 @@ std::optional<stats::BedStats> Runner::bed_stats() {
 }
 
 Status Runner::advance() {
-  if (gas_flows() && (state_.step - schedule_.settle_steps) % schedule_.cfd_every == 0)
-    if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps); !s.ok()) return s;
-  stepper_.step(state_, gas_flows() ? &*gas_ : nullptr);
-  return {};
+  if (gas_flows() && (state_.step - schedule_.settle_steps) % schedule_.cfd_every == 0) {
+    if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps); !s.ok())
+      return s;
+  }
+  return stepper_.step(state_, gas_flows() ? &*gas_ : nullptr);
 }
 
 Status Runner::write_snapshot() {
@@ -253,6 +322,7 @@ Status Runner::write_snapshot() {
 }
 
 Status Runner::checkpoint() {
+  if (gas_ && gas_->has_energy()) state_.energy_ledger = gas_->ledger();
   return write_checkpoint(options_.output_dir / kCheckpointName, state_,
                           CheckpointInfo{options_.case_json, threads_});
 }
@@ -268,6 +338,7 @@ Status Runner::finish(RunStatus status) {
   summary.particle_steps =
       (state_.step - start_step_) * static_cast<std::int64_t>(state_.particles.size());
   summary.status = status == RunStatus::kCompleted ? "SUCCEEDED" : "STOPPED";
+  if (gas_ && gas_->has_energy()) summary.attributes = energy_accounting();
   return results_->finish(summary);
 }
 

@@ -9,6 +9,7 @@
 #include "hotbed/contact/pair_history.h"
 #include "hotbed/contact/walls.h"
 #include "hotbed/core/vec3.h"
+#include "hotbed/energy/gas_energy_solver.h"
 #include "hotbed/gas/gas_field.h"
 #include "hotbed/neighbor/verlet_list.h"
 #include "hotbed/particles/particle_store.h"
@@ -27,7 +28,14 @@ struct SimulationState {
   std::int64_t frames_written = 0;          ///< stats frames in results.h5
   std::int64_t snapshots_written = 0;       ///< snapshots in results.h5
   double merge_energy_loss = 0.0;           ///< kinetic energy lost in merges so far [J]
+  std::int64_t sintered_pairs = 0;          ///< pairs whose bridge merged their bodies so far
+  /// Since the last stats frame: durations of the sphere–sphere contacts that ended [s], and
+  /// f_coh and f_rep,max = kn δmax of the bridged contacts judged [N].
+  std::vector<double> ended_contact_times, judged_cohesion, judged_repulsion;
   gas::GasField gas;  ///< no cells without gas; solved once settling has ended
+  /// With energy: the gas energy ledger since gas-on, and the enthalpies at gas-on [J].
+  energy::EnergyLedger energy_ledger;
+  double gas_enthalpy_start = 0.0, particle_enthalpy_start = 0.0;
 
   explicit SimulationState(const Vec3& lo, const Vec3& hi, double skin) : neighbors(lo, hi, skin) {}
 

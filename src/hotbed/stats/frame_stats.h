@@ -33,6 +33,11 @@ struct FrameStats {
   /// Fluidization statistics, in a case with gas; pressure_drop and its ratio are NaN while
   /// the gas is still off (settling).
   std::optional<BedStats> bed;
+  /// In a case with gas: the mixing-cup gas temperature at the outlet [K].
+  std::optional<double> gas_outlet_temperature;
+  /// With solid bridges: touching contacts with a bridge, and pairs sintered so far.
+  std::optional<std::int64_t> bridges;
+  std::int64_t sintered_pairs = 0;
 };
 
 /// Bin edges [spheres] of the agglomerate-size histogram with `bins` bins: 1, 2, …, bins, ∞.

@@ -1,0 +1,167 @@
+#include "hotbed/energy/gas_energy_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+
+#include "hotbed/gas/gas_properties.h"
+#include "hotbed/params/field_checks.h"
+
+namespace hotbed::energy {
+namespace {
+
+// Relative tolerance on ε_f w A_z = U A_z at the inlet: the gas solver sets w = U/ε_f there,
+// so the product is U to an ulp; anything else is a field from another inlet velocity.
+constexpr double kInletTolerance = 1e-9;
+
+gas::GasGrid case_grid(const params::CaseParams& p) {
+  gas::GasGrid g;
+  g.nx = p.gas.cells_x;
+  g.nz = p.gas.cells_z;
+  g.width = p.geometry.width;
+  g.height = p.geometry.height;
+  g.thickness = p.geometry.thickness;
+  return g;
+}
+
+bool same_grid(const gas::GasGrid& a, const gas::GasGrid& b) {
+  return a.nx == b.nx && a.nz == b.nz && a.width == b.width && a.height == b.height &&
+         a.thickness == b.thickness;
+}
+
+GasEnergySolver from_case(const params::CaseParams& p) {
+  const gas::GasProperties gas = gas::gas_properties(p.gas);
+  return GasEnergySolver(case_grid(p), gas.density, gas.heat_capacity, gas.conductivity,
+                         p.gas.inlet_superficial_velocity, p.gas.inlet_temperature,
+                         p.gas.voidage_floor);
+}
+
+}  // namespace
+
+GasEnergySolver::GasEnergySolver(const params::CaseParams& params)
+    : GasEnergySolver(from_case(params)) {}
+
+GasEnergySolver::GasEnergySolver(const gas::GasGrid& grid, double gas_density,
+                                 double gas_heat_capacity, double gas_conductivity,
+                                 double inlet_superficial_velocity, double inlet_temperature,
+                                 double voidage_floor)
+    : grid_(grid),
+      rho_cp_(gas_density * gas_heat_capacity),
+      conductivity_(gas_conductivity),
+      inlet_velocity_(inlet_superficial_velocity),
+      inlet_temperature_(inlet_temperature),
+      voidage_floor_(voidage_floor),
+      rate_(grid.cells(), 0.0),
+      t_next_(grid.cells(), 0.0) {
+  flux_.eps_x.resize(grid.x_faces());
+  flux_.eps_z.resize(grid.z_faces());
+  flux_.x.resize(grid.x_faces());
+  flux_.z.resize(grid.z_faces());
+}
+
+double GasEnergySolver::gas_enthalpy(const gas::GasField& f) const {
+  const double v = grid_.cell_volume();
+  double h = 0.0;
+  for (std::size_t c = 0; c < f.temperature.size(); ++c)
+    h += rho_cp_ * solver_voidage(f.voidage[c], voidage_floor_) * f.temperature[c] * v;
+  return h;
+}
+
+Status GasEnergySolver::step(gas::GasField& f, const std::vector<double>& uptake, double dt) {
+  const gas::GasGrid& g = grid_;
+  if (g.nx < 1 || g.nz < 1) {
+    return Error{"gas grid must have at least one cell in x and z, got " + std::to_string(g.nx) +
+                 " x " + std::to_string(g.nz)};
+  }
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    return Error{"gas energy time step must be positive and finite, got " +
+                 params::format_number(dt)};
+  }
+  if (!same_grid(f.grid, g) || f.u.size() != g.x_faces() || f.w.size() != g.z_faces() ||
+      f.voidage.size() != g.cells() || f.voidage_old.size() != g.cells() ||
+      f.temperature.size() != g.cells()) {
+    return Error{"gas field does not match the energy solver's grid of " + std::to_string(g.nx) +
+                 " x " + std::to_string(g.nz) + " cells"};
+  }
+  const bool particles = !uptake.empty();
+  if (particles && uptake.size() != g.cells()) {
+    return Error{"particle heat uptake must have one value per gas cell (" +
+                 std::to_string(g.cells()) + "), got " + std::to_string(uptake.size())};
+  }
+
+  gas_face_fluxes(f, voidage_floor_, flux_);
+  const double area_x = g.dz() * g.thickness, area_z = g.dx() * g.thickness;
+  const double inlet_flux = inlet_velocity_ * area_z;  // U A_z per bottom face [m³/s]
+  for (int i = 0; i < g.nx; ++i) {
+    const double fz = flux_.z[g.z_face(i, 0)];
+    if (!(std::abs(fz - inlet_flux) <= kInletTolerance * std::abs(inlet_flux))) {
+      return Error{"gas field's inlet flux ε_f w A = " + params::format_number(fz) +
+                   " m³/s at face " + std::to_string(i) +
+                   " is not U A = " + params::format_number(inlet_flux) + " m³/s (U = " +
+                   params::format_number(inlet_velocity_) + " m/s): not a step of this inlet"};
+    }
+  }
+
+  const std::vector<double>& t = f.temperature;
+  const double rc = rho_cp_, k = conductivity_;
+  const double gx = k * area_x / g.dx(), gz = k * area_z / g.dz();  // ε_f-free conductances [W/K]
+  std::fill(rate_.begin(), rate_.end(), 0.0);
+  // Interior x-faces: a = (i−1, k) on the −x side, b = (i, k) on the +x side. Φ [W] along +x.
+  for (int kk = 0; kk < g.nz; ++kk) {
+    for (int i = 1; i < g.nx; ++i) {
+      const std::size_t fu = g.x_face(i, kk);
+      const std::size_t a = g.cell(i - 1, kk), b = g.cell(i, kk);
+      const double flux = flux_.x[fu];
+      const double t_up = flux > 0.0 ? t[a] : t[b];
+      const double phi = rc * flux * t_up - flux_.eps_x[fu] * gx * (t[b] - t[a]);
+      rate_[a] -= phi;
+      rate_[b] += phi;
+    }
+  }
+  // Interior z-faces: a = (i, k−1) below, b = (i, k) above. Φ [W] along +z.
+  for (int kk = 1; kk < g.nz; ++kk) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t fw = g.z_face(i, kk);
+      const std::size_t a = g.cell(i, kk - 1), b = g.cell(i, kk);
+      const double flux = flux_.z[fw];
+      const double t_up = flux > 0.0 ? t[a] : t[b];
+      const double phi = rc * flux * t_up - flux_.eps_z[fw] * gz * (t[b] - t[a]);
+      rate_[a] -= phi;
+      rate_[b] += phi;
+    }
+  }
+  EnergyLedger step_ledger;
+  // Inlet: U A_z at T_in into the bottom row; outlet: the top row's T with the signed flux.
+  const double phi_in = rc * inlet_flux * inlet_temperature_;
+  for (int i = 0; i < g.nx; ++i) {
+    rate_[g.cell(i, 0)] += phi_in;
+    step_ledger.inflow_j += phi_in * dt;
+    const std::size_t top = g.cell(i, g.nz - 1);
+    const double phi_out = rc * flux_.z[g.z_face(i, g.nz)] * t[top];
+    rate_[top] -= phi_out;
+    step_ledger.outflow_j += phi_out * dt;
+  }
+  // ε^{n+1} T^{n+1} = ε^n T^n + Δt (rate/V − S)/(ρ cp).
+  const double v = g.cell_volume();
+  const double dt_per_rc = dt / rc;
+  for (std::size_t c = 0; c < g.cells(); ++c) {
+    const double s = particles ? uptake[c] : 0.0;
+    step_ledger.to_particles_j += s * v * dt;
+    const double stored =
+        solver_voidage(f.voidage_old[c], voidage_floor_) * t[c] + dt_per_rc * (rate_[c] / v - s);
+    t_next_[c] = stored / solver_voidage(f.voidage[c], voidage_floor_);
+    if (!std::isfinite(t_next_[c])) {
+      return Error{"gas temperature is not finite in cell " + std::to_string(c) +
+                   " (non-finite voidage, uptake or velocity?)"};
+    }
+  }
+  std::copy(t_next_.begin(), t_next_.end(), f.temperature.begin());
+  last_step_ = step_ledger;
+  ledger_.inflow_j += step_ledger.inflow_j;
+  ledger_.outflow_j += step_ledger.outflow_j;
+  ledger_.to_particles_j += step_ledger.to_particles_j;
+  return {};
+}
+
+}  // namespace hotbed::energy
