@@ -102,6 +102,20 @@ void ProgressPrinter::on_log(const std::string& line) {
   }
 }
 
+void ProgressPrinter::on_alarm(const sim::Alarm& alarm) {
+  close();
+  if (json_) {
+    std::fprintf(out_,
+                 "{\"event\":\"alarm\",\"time_s\":%.6g,\"index\":%.4g,\"threshold\":%.4g,"
+                 "\"message\":%s}\n",
+                 alarm.time, alarm.index, alarm.threshold,
+                 hotbed::json_quote(alarm.message).c_str());
+    std::fflush(out_);
+  } else {
+    std::fprintf(stderr, "DEFLUIDIZATION ALARM: %s\n", alarm.message.c_str());
+  }
+}
+
 void ProgressPrinter::close() {
   if (line_open_) std::fprintf(out_, "\n");
   line_open_ = false;

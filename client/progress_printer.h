@@ -14,6 +14,7 @@ class ProgressPrinter : public sim::Observer {
   ProgressPrinter(bool json, std::FILE* out);
   void on_frame(const stats::FrameStats& frame, const sim::Progress& progress) override;
   void on_log(const std::string& line) override;
+  void on_alarm(const sim::Alarm& alarm) override;
   /// Ends the live line so later output starts on a fresh one.
   void close();
 

@@ -20,8 +20,8 @@
 #include "hotbed/case/overrides.h"
 #include "hotbed/case/to_params.h"
 #include "hotbed/core/json_quote.h"
-#include "progress_printer.h"
 #include "hotbed/core/sha256.h"
+#include "progress_printer.h"
 #include "server_connection.h"
 
 namespace hotbed::cli {

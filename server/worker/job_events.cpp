@@ -54,6 +54,9 @@ v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<doubl
   f->set_contacts(frame.contacts);
   f->set_wall_contacts(frame.wall_contacts);
   f->set_kinetic_energy_j(frame.kinetic_energy);
+  if (frame.bridges) f->set_bridges(*frame.bridges);
+  if (frame.defluidization) f->set_defluidization_index(frame.defluidization->index);
+  if (frame.gas_outlet_temperature) f->set_gas_outlet_temperature_k(*frame.gas_outlet_temperature);
   if (frame.bed) {
     // ΔP is NaN while the gas is still off (settling): then it is left unset.
     if (std::isfinite(frame.bed->pressure_drop)) {
@@ -73,6 +76,17 @@ v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<doubl
 
 v1::JobEvent state_event(std::optional<JobState> from, JobState to, const std::string& message) {
   return make_state_change(to_proto(from), to_proto(to), message);
+}
+
+v1::JobEvent alarm_event(const sim::Alarm& alarm) {
+  v1::JobEvent event;
+  stamp_now(event);
+  v1::DefluidizationAlarm* a = event.mutable_defluidization_alarm();
+  a->set_index(alarm.index);
+  a->set_threshold(alarm.threshold);
+  a->set_message(alarm.message);
+  a->set_simulated_time_s(alarm.time);
+  return event;
 }
 
 v1::JobEvent log_event(v1::LogLevel level, std::string_view text) {

@@ -21,6 +21,7 @@ namespace hotbed::server {
 inline constexpr std::string_view kFrameEventKind = "frame";
 inline constexpr std::string_view kStateEventKind = "state";
 inline constexpr std::string_view kLogEventKind = "log";
+inline constexpr std::string_view kAlarmEventKind = "alarm";
 
 /// The JobProgress of a run: `progress` as sim::run reports it, plus `earlier_wall_seconds` [s]
 /// spent by the job's earlier runs (before a restart). The remaining wall time is estimated from
@@ -36,6 +37,9 @@ v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<doubl
 
 /// A state change as a JobEvent (`from` nullopt for a job's first event); time stamp now.
 v1::JobEvent state_event(std::optional<JobState> from, JobState to, const std::string& message);
+
+/// A defluidization alarm as a JobEvent; time stamp now.
+v1::JobEvent alarm_event(const sim::Alarm& alarm);
 
 /// A log line as a JobEvent; time stamp now.
 v1::JobEvent log_event(v1::LogLevel level, std::string_view text);

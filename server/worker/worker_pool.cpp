@@ -182,6 +182,12 @@ class JobObserver : public sim::Observer {
 
   void on_log(const std::string& line) override { channel_.log(line); }
 
+  void on_alarm(const sim::Alarm& alarm) override {
+    if (alarm.step <= earlier_.last_frame_step) return;  // raised and stored by an earlier run
+    channel_.note(v1::LOG_LEVEL_WARNING, "defluidization alarm: " + alarm.message);
+    channel_.emit(kAlarmEventKind, alarm_event(alarm));
+  }
+
   /// Stores the latest progress if a frame came after the last write.
   void flush() {
     if (has_progress_ && !flushed_) write_progress(std::chrono::steady_clock::now());

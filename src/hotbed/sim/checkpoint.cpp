@@ -134,6 +134,7 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.set_attribute("/", "snapshots_written", state.snapshots_written),
           f.set_attribute("/", "merge_energy_loss", state.merge_energy_loss),
           f.set_attribute("/", "sintered_pairs", state.sintered_pairs),
+          f.set_attribute("/", "alarm_armed", static_cast<std::int64_t>(state.alarm_armed)),
           f.set_attribute("/", "energy_inflow_j", state.energy_ledger.inflow_j),
           f.set_attribute("/", "energy_outflow_j", state.energy_ledger.outflow_j),
           f.set_attribute("/", "energy_to_particles_j", state.energy_ledger.to_particles_j),
@@ -193,6 +194,9 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
   state.snapshots_written = *snapshots;
   state.merge_energy_loss = *merge_loss;
   state.sintered_pairs = *sintered;
+  auto armed = f.read_attribute<std::int64_t>("/", "alarm_armed");
+  if (!armed.ok()) return armed.error();
+  state.alarm_armed = *armed != 0;
   for (auto [name, target] :
        {std::pair{"energy_inflow_j", &state.energy_ledger.inflow_j},
         std::pair{"energy_outflow_j", &state.energy_ledger.outflow_j},

@@ -77,6 +77,9 @@ io::TimeseriesRow timeseries_row(const stats::FrameStats& f, double merge_energy
   if (f.bridges) row.add("bridges", *f.bridges).add("sintered_pairs", f.sintered_pairs);
   if (f.gas_outlet_temperature) row.add("gas_outlet_temperature", *f.gas_outlet_temperature);
   if (f.bed)
+    row.add("defluidization_index",
+            f.defluidization ? f.defluidization->index : std::numeric_limits<double>::quiet_NaN());
+  if (f.bed)
     row.add("pressure_drop", f.bed->pressure_drop)
         .add("pressure_drop_ratio", f.bed->pressure_drop_ratio)
         .add("bed_height", f.bed->bed_height)
@@ -117,6 +120,8 @@ class Runner {
   Status advance();
   /// The frame's fluidization statistics, in a case with gas.
   std::optional<stats::BedStats> bed_stats();
+  /// Raises an alarm when the index rises through the threshold (re-armed below kAlarmRearm).
+  void watch_defluidization(const stats::Defluidization& d);
   /// The energy accounting of a case with heat, as results.h5 root attributes [J]: enthalpy in
   /// through the distributor and out through the outlet, heat to the particles, the heat they
   /// took in the current CFD step (which the gas gives up in the next one), and the change of
@@ -194,6 +199,10 @@ Status Runner::emit_frame() {
   f.phase = phase();
   f.bed = bed_stats();
   if (gas_) f.gas_outlet_temperature = stats::gas_outlet_temperature(state_.gas);
+  if (f.bed && gas_flows() && state_.step > schedule_.settle_steps) {
+    f.defluidization = stats::defluidization(state_.particles, state_.gas.grid, *f.bed);
+    watch_defluidization(*f.defluidization);
+  }
   std::vector<double> cohesion;
   if (p_.bridges.enabled) {
     cohesion = stepper_.bridge_cohesion(state_);
@@ -280,6 +289,21 @@ std::vector<std::pair<std::string, double>> Runner::energy_accounting() const {
            gas_->particle_enthalpy(state_) - state_.particle_enthalpy_start}};
 }
 
+void Runner::watch_defluidization(const stats::Defluidization& d) {
+  if (state_.alarm_armed && d.index >= stats::kAlarmThreshold) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "defluidization index %.2f at t = %.3f s: gas carries %.0f %% of the bed, "
+                  "no-bubbles %.2f, immobile %.0f %% and agglomerated %.0f %% of the bottom layer",
+                  d.index, state_.time, 100.0 * (1.0 - d.support_loss), d.no_bubbles,
+                  100.0 * d.immobile_bottom, 100.0 * d.agglomerated_bottom);
+    observer_.on_alarm(Alarm{d.index, stats::kAlarmThreshold, state_.time, state_.step, text});
+    state_.alarm_armed = false;
+  } else if (!state_.alarm_armed && d.index < stats::kAlarmRearm) {
+    state_.alarm_armed = true;
+  }
+}
+
 std::optional<stats::BedStats> Runner::bed_stats() {
   if (!gas_) return std::nullopt;
   // While the gas is off the voidage is deposited for the statistics alone.
@@ -292,8 +316,7 @@ std::optional<stats::BedStats> Runner::bed_stats() {
 
 Status Runner::advance() {
   if (gas_flows() && (state_.step - schedule_.settle_steps) % schedule_.cfd_every == 0) {
-    if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps); !s.ok())
-      return s;
+    if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps); !s.ok()) return s;
   }
   return stepper_.step(state_, gas_flows() ? &*gas_ : nullptr);
 }

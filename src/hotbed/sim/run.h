@@ -32,12 +32,22 @@ struct Progress {
   double particle_steps_per_second = 0.0;  ///< measured throughput of this run
 };
 
+/// The defluidization index rose through its alarm threshold (stats/defluidization.h).
+struct Alarm {
+  double index = 0.0;      ///< [-], 0 … 1
+  double threshold = 0.0;  ///< [-]
+  double time = 0.0;       ///< simulated time of the frame that raised it [s]
+  std::int64_t step = 0;   ///< and its DEM step
+  std::string message;     ///< the indicators, for people
+};
+
 /// Receives what a run reports. Called on the thread that runs the case; keep it quick.
 class Observer {
  public:
   virtual ~Observer() = default;
   virtual void on_frame(const stats::FrameStats& /*frame*/, const Progress& /*progress*/) {}
   virtual void on_log(const std::string& /*line*/) {}
+  virtual void on_alarm(const Alarm& /*alarm*/) {}
 };
 
 enum class RunStatus { kCompleted, kStopped };

@@ -29,6 +29,7 @@ struct SimulationState {
   std::int64_t snapshots_written = 0;       ///< snapshots in results.h5
   double merge_energy_loss = 0.0;           ///< kinetic energy lost in merges so far [J]
   std::int64_t sintered_pairs = 0;          ///< pairs whose bridge merged their bodies so far
+  bool alarm_armed = true;  ///< the next rise of the defluidization index raises an alarm
   /// Since the last stats frame: durations of the sphere–sphere contacts that ended [s], and
   /// f_coh and f_rep,max = kn δmax of the bridged contacts judged [N].
   std::vector<double> ended_contact_times, judged_cohesion, judged_repulsion;

@@ -14,6 +14,7 @@
 #include "hotbed/contact/pair_history.h"
 #include "hotbed/particles/particle_store.h"
 #include "hotbed/stats/bed_stats.h"
+#include "hotbed/stats/defluidization.h"
 
 namespace hotbed::stats {
 
@@ -33,6 +34,8 @@ struct FrameStats {
   /// Fluidization statistics, in a case with gas; pressure_drop and its ratio are NaN while
   /// the gas is still off (settling).
   std::optional<BedStats> bed;
+  /// Once the gas flows: the defluidization indicators and index.
+  std::optional<Defluidization> defluidization;
   /// In a case with gas: the mixing-cup gas temperature at the outlet [K].
   std::optional<double> gas_outlet_temperature;
   /// With solid bridges: touching contacts with a bridge, and pairs sintered so far.

@@ -1,0 +1,28 @@
+#include "hotbed/stats/defluidization.h"
+
+#include <algorithm>
+
+namespace hotbed::stats {
+
+Defluidization defluidization(const particles::ParticleStore& p, const gas::GasGrid& grid,
+                              const BedStats& bed) {
+  Defluidization d;
+  d.support_loss = std::clamp(1.0 - bed.pressure_drop_ratio, 0.0, 1.0);
+  d.no_bubbles = std::clamp(1.0 - bed.bubble_fraction / kBubblingFraction, 0.0, 1.0);
+  const double layer = 2.0 * grid.dz();
+  double mass = 0.0, immobile = 0.0, agglomerated = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.position[i].z() >= layer) continue;
+    mass += p.mass[i];
+    if (p.velocity[i].norm() < kImmobileSpeed) immobile += p.mass[i];
+    if (p.body[i] >= 0) agglomerated += p.mass[i];
+  }
+  if (mass > 0.0) {
+    d.immobile_bottom = immobile / mass;
+    d.agglomerated_bottom = agglomerated / mass;
+  }
+  d.index = 0.25 * (d.support_loss + d.no_bubbles + d.immobile_bottom + d.agglomerated_bottom);
+  return d;
+}
+
+}  // namespace hotbed::stats

@@ -1,0 +1,39 @@
+#pragma once
+// The defluidization index of a stats frame (PHYSICS.md §7; defined in docs/model.md): four
+// indicators, each 0 for a freely bubbling bed and 1 for a defluidized one, averaged:
+//
+//   support_loss         clamp(1 − ΔP/(W/A), 0, 1): the gas no longer carries the bed's
+//                        weight (it bypasses channels or a sintered mass)
+//   no_bubbles           clamp(1 − bubble_fraction/kBubblingFraction, 0, 1): bubbles stop
+//   immobile_bottom      mass share of the spheres in the bottom layer (centres below two cell
+//                        rows, 6 mm in the paper's grid) slower than kImmobileSpeed
+//   agglomerated_bottom  mass share of the bottom layer's spheres that belong to agglomerates
+//   index                the mean of the four, 0 … 1
+//
+// An alarm is raised when the index rises through kAlarmThreshold and re-armed once it has
+// fallen below kAlarmRearm (a hysteresis, so a noisy index raises one alarm, not many).
+
+#include "hotbed/gas/gas_field.h"
+#include "hotbed/particles/particle_store.h"
+#include "hotbed/stats/bed_stats.h"
+
+namespace hotbed::stats {
+
+inline constexpr double kBubblingFraction = 0.05;  ///< bubble fraction of a bubbling bed [-]
+inline constexpr double kImmobileSpeed = 0.01;     ///< [m/s]
+inline constexpr double kAlarmThreshold = 0.5;
+inline constexpr double kAlarmRearm = 0.4;
+
+struct Defluidization {
+  double support_loss = 0.0;
+  double no_bubbles = 0.0;
+  double immobile_bottom = 0.0;
+  double agglomerated_bottom = 0.0;
+  double index = 0.0;
+};
+
+/// The indicators and the index from a frame's bed statistics (ΔP must be finite: gas on).
+Defluidization defluidization(const particles::ParticleStore& p, const gas::GasGrid& grid,
+                              const BedStats& bed);
+
+}  // namespace hotbed::stats

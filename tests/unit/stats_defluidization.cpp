@@ -1,0 +1,58 @@
+// Defluidization index: 0 for a carried, bubbling, moving bed, 1 for a defluidized one; each
+// indicator moves it by a quarter.
+#include <gtest/gtest.h>
+
+#include "hotbed/stats/defluidization.h"
+
+using namespace hotbed;
+
+namespace {
+
+gas::GasGrid grid() {
+  gas::GasGrid g;  // the paper's grid: 3 mm rows, bottom layer below 6 mm
+  return g;
+}
+
+// Spheres in the bottom layer (z = 2 mm) with speed `speed`; every other one in a body if
+// `glued`; one sphere high up that never counts.
+particles::ParticleStore bed(double speed, bool glued) {
+  particles::ParticleStore p;
+  for (int i = 0; i < 10; ++i) {
+    p.add(Vec3(0.003 * i + 0.001, 5e-4, 0.002), Vec3(0, 0, speed), Vec3::Zero(), 5e-4, 920, 368, 0);
+    if (glued && i % 2 == 0) p.body[i] = 0;
+  }
+  p.add(Vec3(0.03, 5e-4, 0.05), Vec3::Zero(), Vec3::Zero(), 5e-4, 920, 368, 0);  // above
+  return p;
+}
+
+stats::BedStats bed_stats(double ratio, double bubbles) {
+  stats::BedStats b;
+  b.pressure_drop_ratio = ratio;
+  b.bubble_fraction = bubbles;
+  return b;
+}
+
+}  // namespace
+
+TEST(Defluidization, ZeroForAFluidizedBedAndOneForADefluidizedOne) {
+  const auto free = stats::defluidization(bed(0.2, false), grid(), bed_stats(1.02, 0.2));
+  EXPECT_EQ(free.index, 0.0);
+  const auto dead = stats::defluidization(bed(0.0, true), grid(), bed_stats(0.0, 0.0));
+  EXPECT_DOUBLE_EQ(dead.support_loss, 1.0);
+  EXPECT_DOUBLE_EQ(dead.no_bubbles, 1.0);
+  EXPECT_DOUBLE_EQ(dead.immobile_bottom, 1.0);
+  EXPECT_DOUBLE_EQ(dead.agglomerated_bottom, 0.5);  // every other sphere of the layer
+  EXPECT_DOUBLE_EQ(dead.index, 0.875);
+}
+
+TEST(Defluidization, EachIndicatorCountsAQuarter) {
+  // Gas carries 60 % of the weight, no bubbles, spheres moving, none glued.
+  const auto d = stats::defluidization(bed(0.2, false), grid(), bed_stats(0.6, 0.0));
+  EXPECT_NEAR(d.support_loss, 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(d.no_bubbles, 1.0);
+  EXPECT_DOUBLE_EQ(d.immobile_bottom, 0.0);
+  EXPECT_NEAR(d.index, 0.35, 1e-12);
+  // Half the bubbling fraction: half the indicator.
+  EXPECT_NEAR(stats::defluidization(bed(0.2, false), grid(), bed_stats(1.0, 0.025)).no_bubbles, 0.5,
+              1e-12);
+}
