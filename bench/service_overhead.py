@@ -29,7 +29,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 CASE = os.path.join(HERE, "..", "cases", "demo.json")
 # The demo bed as DEM alone (the engine part the service overhead is measured against),
 # shortened to about 15 s of work, a frame every 5 ms of simulated time.
-SETS = ["--set", "gas.enabled=false", "--set", "numerics.dem_time_step_s=5e-7",
+SETS = ["--set", "gas.enabled=false", "--set", "energy.enabled=false",
+        "--set", "bridges.enabled=false", "--set", "numerics.dem_time_step_s=5e-7",
         "--set", "settling.duration_s=0.1", "--set", "numerics.duration_s=0.05",
         "--set", "output.snapshot_interval_s=0.05", "--set", "output.checkpoint_interval_s=0.05"]
 

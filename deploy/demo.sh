@@ -32,5 +32,5 @@ echo "submitted $job"
 "$build/client/hotbed" watch "$job"
 "$build/client/hotbed" fetch "$job" -o "$out"
 PYTHONPATH="$here/client/python" /usr/bin/python3 -m hotbed.plots "$out/results.h5" \
-  -o "$out/overview.png" --title "hotbed demo: 600 spheres settled, then fluidized at 0.6 m/s ($job)"
+  -o "$out/overview.png" --title "hotbed demo: 600 spheres settled, then fluidized by gas at 130 °C ($job)"
 echo "results in $out: results.h5 (ParaView: results.xmf), overview.png"

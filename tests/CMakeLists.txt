@@ -58,6 +58,13 @@ add_test(NAME slow.umf_curve
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/umf_curve)
 set_tests_properties(slow.umf_curve PROPERTIES LABELS slow TIMEOUT 3600)
 
+# The agglomeration trend with the inlet temperature on the reduced bed, three seeds (about
+# 15 minutes on two cores): docs/validation.md §13.
+add_test(NAME slow.temperature_trend
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/temperature_trend.py
+                 $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/temperature_trend)
+set_tests_properties(slow.temperature_trend PROPERTIES LABELS slow TIMEOUT 3600)
+
 # The settling bed uses both cores for a minute; beside other tests its OpenMP barriers wait
 # for a descheduled thread at every step, so it runs alone.
 set_tests_properties(physics.settling_bed_height PROPERTIES RUN_SERIAL TRUE)

@@ -21,8 +21,8 @@ import sys
 import h5py
 import numpy as np
 
-RISING = [0.05, 0.10, 0.20, 0.30, 0.35, 0.40, 0.45, 0.50, 0.55, 0.60, 0.70, 0.80, 0.90]
-FALLING = [0.80, 0.70, 0.60, 0.55, 0.50, 0.45, 0.40, 0.35, 0.30, 0.20, 0.10, 0.05]
+RISING = [0.10, 0.20, 0.30, 0.40, 0.45, 0.50, 0.55, 0.60, 0.70, 0.80]
+FALLING = [0.70, 0.60, 0.55, 0.50, 0.45, 0.40, 0.30, 0.20, 0.10]
 PLATEAU_FROM = 0.70  # m/s: the bed is fluidized from here on, rising and falling
 PAPER_UMF = 0.187   # m/s, the study's value
 WEN_YU_UMF = 0.189  # m/s, PHYSICS.md §8 (hot air, Sauter diameter 0.922 mm)

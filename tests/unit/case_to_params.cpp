@@ -105,8 +105,9 @@ TEST(CaseToParams, DemoAndValidationCasesAreClean) {
   EXPECT_TRUE(demo->warnings.empty());
   EXPECT_TRUE(demo->params.gas.enabled);  // the demo bed is fluidized after settling
   EXPECT_DOUBLE_EQ(demo->params.gas.inlet_superficial_velocity, 0.6);
-  EXPECT_FALSE(demo->params.energy.enabled);
-  EXPECT_FALSE(demo->params.bridges.enabled);
+  EXPECT_TRUE(demo->params.energy.enabled);  // hot gas: the spheres heat up and sinter
+  EXPECT_TRUE(demo->params.bridges.enabled);
+  EXPECT_DOUBLE_EQ(demo->params.gas.inlet_temperature, 403.15);
   EXPECT_EQ(demo->params.insertion.species[0].count + demo->params.insertion.species[1].count, 600);
   EXPECT_DOUBLE_EQ(demo->params.output.snapshot_interval, 0.025);
 
