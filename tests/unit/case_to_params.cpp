@@ -259,7 +259,7 @@ TEST(CaseToParams, CaseJsonIsFullAndRoundTrips) {
   const auto spec = load_case(kCases / "demo.json");
   ASSERT_TRUE(spec);
   const std::string json = case_to_json(*spec);
-  EXPECT_TRUE(contains(json, "\"inlet_temperature_k\": 383.15")) << json;  // a default, filled
+  EXPECT_TRUE(contains(json, "\"initial_temperature_k\": 368.15")) << json;  // a default, filled
   EXPECT_TRUE(contains(json, "\"tangential_stiffness_ratio\""));
   EXPECT_TRUE(contains(json, "\"source\": \"PARTICLE_SOURCE_RANDOM\""));
   EXPECT_TRUE(contains(json, "\"seed\": 7,"));
