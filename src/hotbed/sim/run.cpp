@@ -127,7 +127,8 @@ class Runner {
   /// took in the current CFD step (which the gas gives up in the next one), and the change of
   /// the gas and particle enthalpies since gas-on: in − out = both changes − pending.
   std::vector<std::pair<std::string, double>> energy_accounting() const;
-  /// contact_time (contacts ended since the last frame), and with bridges cohesion_force (the
+  /// contact_time (contacts ended since the last frame), agglomerate_mass (bodies by mass, log
+  /// bins 1e-7 … 1e-3 kg), and with bridges cohesion_force (the
   /// bridged contacts now, `cohesion`) and repulsion_force (f_rep,max of those judged since).
   Status write_contact_distributions(const std::vector<double>& cohesion);
 
@@ -255,6 +256,13 @@ Status Runner::write_contact_distributions(const std::vector<double>& cohesion) 
   const auto times = stats::log_bin_edges(stats::kContactTimeLow, stats::kContactTimeHigh, bins);
   if (Status s = results_->append_distribution(
           "contact_time", times, stats::log_histogram(state_.ended_contact_times, times));
+      !s.ok())
+    return s;
+  // Agglomerates (bodies of two or more spheres) by mass.
+  const auto masses =
+      stats::log_bin_edges(stats::kAgglomerateMassLow, stats::kAgglomerateMassHigh, bins);
+  if (Status s = results_->append_distribution("agglomerate_mass", masses,
+                                               stats::log_histogram(state_.bodies.mass, masses));
       !s.ok())
     return s;
   if (p_.bridges.enabled) {

@@ -11,10 +11,12 @@
 namespace hotbed::stats {
 
 /// Ranges of the distributions (DESIGN.md §4 /distributions/).
-inline constexpr double kForceLow = 1e-9;        ///< [N]
-inline constexpr double kForceHigh = 1.0;        ///< [N]
-inline constexpr double kContactTimeLow = 1e-6;  ///< [s]
-inline constexpr double kContactTimeHigh = 1e2;  ///< [s]
+inline constexpr double kForceLow = 1e-9;             ///< [N]
+inline constexpr double kForceHigh = 1.0;             ///< [N]
+inline constexpr double kContactTimeLow = 1e-6;       ///< [s]
+inline constexpr double kContactTimeHigh = 1e2;       ///< [s]
+inline constexpr double kAgglomerateMassLow = 1e-7;   ///< [kg], below one 0.8 mm sphere
+inline constexpr double kAgglomerateMassHigh = 1e-3;  ///< [kg], the whole reference bed
 
 /// bins + 1 log-spaced edges from lo to hi (lo > 0, hi > lo, bins ≥ 1).
 std::vector<double> log_bin_edges(double lo, double hi, int bins);
