@@ -142,6 +142,53 @@ TEST(Restart, WithGasEqualsTheUninterruptedRunBitForBit) {
   EXPECT_EQ(read<double>(ra, "/profiles/voidage"), read<double>(rb, "/profiles/voidage"));
 }
 
+// The same bed hot (spheres at 190 °C, gas at 200 °C: μ_p of order 100 Pa s) with heat and
+// bridges judged continuously, and the glued body of small_case: at the split bridges are
+// growing in some contacts and an agglomerate exists, so the restart must carry the necks and
+// δmax of every contact, the bodies, the temperatures and the energy ledger.
+params::CaseParams hot_case(double duration) {
+  params::CaseParams p = small_gas_case(duration);
+  p.energy.enabled = true;
+  p.bridges.enabled = true;
+  p.bridges.judgement = params::BridgeJudgement::kContinuous;
+  p.insertion.region_max = Vec3(p.geometry.width, p.geometry.thickness, 0.045);
+  p.settling.duration = 0.03;  // a packed bed: many contacts
+  p.gas.inlet_temperature = 473.15;
+  for (auto& species : p.insertion.species) species.temperature = 463.15;
+  return p;
+}
+
+TEST(Restart, WithHeatBridgesAndAgglomeratesEqualsTheUninterruptedRun) {
+  const fs::path whole = fresh_dir("hot_whole"), split = fresh_dir("hot_split");
+  auto first = run_case(hot_case(0.008), whole);
+  ASSERT_TRUE(first.ok()) << first.error().to_string();
+  // Step 67500: on a frame (900 steps), mid CFD step (settling ends at 60000).
+  ASSERT_TRUE(run_case(hot_case(0.00375), split).ok());
+  const auto bridges_at_split = read<std::int64_t>(split / "results.h5", "/timeseries/bridges");
+  const auto bodies_at_split =
+      read<std::int64_t>(split / "results.h5", "/timeseries/agglomerate_count");
+  ASSERT_FALSE(bridges_at_split.empty());
+  EXPECT_GT(bridges_at_split.back(), 0) << "bridges grow when the run is split";
+  EXPECT_GE(bodies_at_split.back(), 1) << "an agglomerate exists when the run is split";
+  auto resumed = run_case(hot_case(0.008), split, split / "checkpoint.h5");
+  ASSERT_TRUE(resumed.ok()) << resumed.error().to_string();
+  expect_same_state(whole / "checkpoint.h5", split / "checkpoint.h5");
+  for (const char* field : {"/particles/temperature", "/pairs/neck_squared", "/pairs/delta_max",
+                            "/gas/temperature", "/bodies/mass"})
+    EXPECT_EQ(read<double>(whole / "checkpoint.h5", field),
+              read<double>(split / "checkpoint.h5", field))
+        << field;
+  for (const char* column :
+       {"/timeseries/agglomerate_count", "/timeseries/sintered_pairs", "/timeseries/bridges"})
+    EXPECT_EQ(read<std::int64_t>(whole / "results.h5", column),
+              read<std::int64_t>(split / "results.h5", column))
+        << column;
+  EXPECT_EQ(read<double>(whole / "results.h5", "/timeseries/mean_particle_temperature"),
+            read<double>(split / "results.h5", "/timeseries/mean_particle_temperature"));
+  EXPECT_EQ(read<std::int64_t>(whole / "results.h5", "/distributions/contact_time/counts"),
+            read<std::int64_t>(split / "results.h5", "/distributions/contact_time/counts"));
+}
+
 TEST(Restart, SameCaseAndSeedGiveIdenticalResults) {
   const fs::path a = fresh_dir("same_a"), b = fresh_dir("same_b");
   ASSERT_TRUE(run_case(small_case(0.002), a).ok());
