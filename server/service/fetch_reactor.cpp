@@ -3,8 +3,8 @@
 #include <array>
 #include <system_error>
 
-#include "server/service/rich_status.h"
 #include "hotbed/core/sha256.h"
+#include "server/service/rich_status.h"
 
 namespace hotbed::server {
 namespace {

@@ -8,11 +8,11 @@
 #include <tuple>
 
 #include "hotbed/case/case_json.h"
+#include "hotbed/core/sha256.h"
 #include "server/service/fetch_reactor.h"
 #include "server/service/job_convert.h"
 #include "server/service/rich_status.h"
 #include "server/service/watch_reactor.h"
-#include "hotbed/core/sha256.h"
 
 namespace hotbed::server {
 namespace {

@@ -16,11 +16,11 @@
 
 #include "google/rpc/error_details.pb.h"
 #include "google/rpc/status.pb.h"
+#include "hotbed/core/sha256.h"
 #include "hotbed/v1/service.grpc.pb.h"
 #include "server/service/job_convert.h"
 #include "server/service/simulation_service.h"
 #include "server/store/job_store.h"
-#include "hotbed/core/sha256.h"
 #include "server/stream/stream_hub.h"
 
 namespace fs = std::filesystem;

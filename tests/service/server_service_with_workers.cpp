@@ -10,10 +10,10 @@
 #include <random>
 #include <sstream>
 
+#include "hotbed/core/sha256.h"
 #include "hotbed/v1/service.grpc.pb.h"
 #include "server/service/simulation_service.h"
 #include "server/store/job_store.h"
-#include "hotbed/core/sha256.h"
 #include "server/worker/worker_pool.h"
 
 namespace fs = std::filesystem;

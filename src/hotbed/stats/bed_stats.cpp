@@ -30,15 +30,18 @@ double bubble_fraction(const gas::GasField& gas, double height) {
   return cells > 0 ? static_cast<double>(bubbles) / cells : 0.0;
 }
 
-std::vector<double> voidage_profile(const gas::GasField& gas) {
-  const gas::GasGrid& g = gas.grid;
+std::vector<double> row_means(const gas::GasGrid& g, const std::vector<double>& cell_values) {
   std::vector<double> profile(g.nz, 0.0);
   for (int k = 0; k < g.nz; ++k) {
     double sum = 0.0;
-    for (int i = 0; i < g.nx; ++i) sum += gas.voidage[g.cell(i, k)];
+    for (int i = 0; i < g.nx; ++i) sum += cell_values[g.cell(i, k)];
     profile[k] = sum / g.nx;
   }
   return profile;
+}
+
+std::vector<double> voidage_profile(const gas::GasField& gas) {
+  return row_means(gas.grid, gas.voidage);
 }
 
 BedStats compute_bed_stats(const particles::ParticleStore& p, const gas::GasField& gas,

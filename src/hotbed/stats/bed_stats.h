@@ -41,6 +41,9 @@ double bed_height(const particles::ParticleStore& p);
 /// Share of the cells below `height` [m] with ε > kBubbleVoidage; 0 when no cell is below.
 double bubble_fraction(const gas::GasField& gas, double height);
 
+/// The mean of a cell field over each cell row, k = 0 (bottom) … nz − 1.
+std::vector<double> row_means(const gas::GasGrid& grid, const std::vector<double>& cell_values);
+
 /// Mean ε of each cell row, k = 0 (bottom) … nz − 1.
 std::vector<double> voidage_profile(const gas::GasField& gas);
 

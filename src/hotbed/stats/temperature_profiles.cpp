@@ -4,17 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "hotbed/stats/bed_stats.h"
+
 namespace hotbed::stats {
 
 std::vector<double> gas_temperature_profile(const gas::GasField& gas) {
-  const gas::GasGrid& g = gas.grid;
-  std::vector<double> profile(g.nz, 0.0);
-  for (int k = 0; k < g.nz; ++k) {
-    double sum = 0.0;
-    for (int i = 0; i < g.nx; ++i) sum += gas.temperature[g.cell(i, k)];
-    profile[k] = sum / g.nx;
-  }
-  return profile;
+  return row_means(gas.grid, gas.temperature);
 }
 
 std::vector<double> particle_temperature_profile(const gas::GasGrid& grid,
