@@ -4,9 +4,11 @@ the settled bed is fluidized with a rising and then a falling superficial veloci
 for --segment seconds, one `hotbed run` continued from the last one's checkpoint per velocity.
 Writes umf_curve.csv and umf_curve.png to OUT_DIR and prints the measured minimum fluidization
 velocity: where the fixed-bed branch of the falling curve (ΔP = a U + b U², fitted to the
-points below 90 % of the plateau) reaches the plateau (the mean ΔP from 0.7 m/s up).
+points below 90 % of the plateau) reaches the plateau: the mean ΔP of the falling branch from
+0.6 m/s up. The plateau comes from the falling branch because the rising one carries the
+overshoot of lifting a packed bed against its walls (and the start-up of each velocity step).
 
-usage: umf_curve.py HOTBED_CLI SOURCE_DIR OUT_DIR [--segment 0.2] [--threads 2]
+usage: umf_curve.py HOTBED_CLI SOURCE_DIR OUT_DIR [--segment 0.2] [--threads 2] [--analyse-only]
 Fails (exit 1) when the plateau is not within 10 % of the bed weight per area or the measured
 Umf is outside 0.1–0.6 m/s.
 """
@@ -23,7 +25,7 @@ import numpy as np
 
 RISING = [0.10, 0.20, 0.30, 0.40, 0.45, 0.50, 0.55, 0.60, 0.70, 0.80]
 FALLING = [0.70, 0.60, 0.55, 0.50, 0.45, 0.40, 0.30, 0.20, 0.10]
-PLATEAU_FROM = 0.70  # m/s: the bed is fluidized from here on, rising and falling
+PLATEAU_FROM = 0.60  # m/s: the falling branch is fluidized from here on
 PAPER_UMF = 0.187   # m/s, the study's value
 WEN_YU_UMF = 0.189  # m/s, PHYSICS.md §8 (hot air, Sauter diameter 0.922 mm)
 SAUTER = 0.922e-3   # m
@@ -63,10 +65,15 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--segment", type=float, default=0.2)
     parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--analyse-only", action="store_true",
+                        help="use OUT_DIR/run/results.h5 of an earlier run")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     case = os.path.join(args.source, "cases", "validation", "reference_bed_fluidization.json")
-    speeds, results = run_segments(args.cli, case, args.out, args.segment, args.threads)
+    if args.analyse_only:
+        speeds, results = RISING + FALLING, os.path.join(args.out, "run", "results.h5")
+    else:
+        speeds, results = run_segments(args.cli, case, args.out, args.segment, args.threads)
 
     with h5py.File(results) as f:
         t = f["timeseries/time"][:]
@@ -87,7 +94,8 @@ def main():
         w.writerow(["superficial_velocity_m_per_s", "branch", "pressure_drop_pa", "bed_height_m"])
         w.writerows(rows)
 
-    plateau = float(np.mean([r[2] for r in rows if r[0] >= PLATEAU_FROM - 1e-9]))
+    plateau = float(np.mean([r[2] for r in rows
+                             if r[1] == "falling" and r[0] >= PLATEAU_FROM - 1e-9]))
     fixed = [(r[0], r[2]) for r in rows if r[1] == "falling" and r[2] < 0.9 * plateau]
     us = np.array([x[0] for x in fixed])
     dps = np.array([x[1] for x in fixed])
@@ -107,13 +115,14 @@ def main():
         pts = [(r[0], r[2]) for r in rows if r[1] == branch]
         ax.plot([p[0] for p in pts], [p[1] for p in pts], marker, label=f"{branch} velocity")
     ax.axhline(weight, color="k", lw=0.8, label=f"W/A = {weight:.1f} Pa")
+    ax.axhline(plateau, color="gray", lw=0.8, ls="--", label=f"plateau (falling) {plateau:.1f} Pa")
     grid = np.linspace(0, umf, 50)
     ax.plot(grid, a * grid + b * grid ** 2, ":", color="gray", label="fixed-bed fit (falling)")
-    for value, text, color in ((PAPER_UMF, "paper", "tab:red"), (WEN_YU_UMF, "Wen–Yu", "tab:green"),
-                               (umf_ergun, "model Ergun", "tab:purple"),
-                               (umf, "measured", "tab:blue")):
+    marks = ((PAPER_UMF, "paper", "tab:red", 0.04), (WEN_YU_UMF, "Wen–Yu", "tab:green", 0.45),
+             (umf_ergun, "model Ergun", "tab:purple", 0.04), (umf, "measured", "tab:blue", 0.45))
+    for value, text, color, height in marks:  # neighbours labelled at two heights
         ax.axvline(value, color=color, lw=0.9, ls="-.")
-        ax.text(value, 0.04 * weight, f" {text} {value:.3f}", rotation=90, color=color,
+        ax.text(value, height * weight, f" {text} {value:.3f}", rotation=90, color=color,
                 va="bottom", fontsize=8)
     ax.set_xlabel("superficial gas velocity U [m/s]")
     ax.set_ylabel("pressure drop ΔP [Pa]")
