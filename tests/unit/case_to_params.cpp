@@ -104,7 +104,7 @@ TEST(CaseToParams, DemoAndValidationCasesAreClean) {
   ASSERT_TRUE(demo) << demo.error().to_string();
   EXPECT_TRUE(demo->warnings.empty());
   EXPECT_TRUE(demo->params.gas.enabled);  // the demo bed is fluidized after settling
-  EXPECT_DOUBLE_EQ(demo->params.gas.inlet_superficial_velocity, 0.6);
+  EXPECT_DOUBLE_EQ(demo->params.gas.inlet_superficial_velocity, 0.9);
   EXPECT_TRUE(demo->params.energy.enabled);  // hot gas: the spheres heat up and sinter
   EXPECT_TRUE(demo->params.bridges.enabled);
   EXPECT_DOUBLE_EQ(demo->params.gas.inlet_temperature, 403.15);
