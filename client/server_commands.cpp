@@ -297,10 +297,9 @@ void add_server_commands(CLI::App& app, int& exit_code) {
     }
     *request.mutable_case_spec() = *spec;
     auto stub = connect(*options);
-    grpc::ClientContext context;
-    authorize(context, *options);
     v1::Job job;
-    const grpc::Status status = stub->SubmitJob(&context, request, &job);
+    const grpc::Status status =
+        call(*stub, *options, &v1::SimulationService::Stub::SubmitJob, request, job);
     if (!status.ok()) {
       exit_code = report_failure(status, *options);
       return;
@@ -351,10 +350,9 @@ void add_server_commands(CLI::App& app, int& exit_code) {
     }
     auto stub = connect(*options);
     do {
-      grpc::ClientContext context;
-      authorize(context, *options);
       v1::ListJobsResponse page;
-      const grpc::Status status = stub->ListJobs(&context, request, &page);
+      const grpc::Status status =
+          call(*stub, *options, &v1::SimulationService::Stub::ListJobs, request, page);
       if (!status.ok()) {
         exit_code = report_failure(status, *options);
         return;
@@ -382,13 +380,12 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   status_cmd->callback([=, &exit_code] {
     resolve(*options);
     auto stub = connect(*options);
-    grpc::ClientContext context;
-    authorize(context, *options);
     v1::GetJobRequest request;
     request.set_job_id(*status_id);
     request.set_view(v1::JOB_VIEW_BASIC);
     v1::Job job;
-    const grpc::Status status = stub->GetJob(&context, request, &job);
+    const grpc::Status status =
+        call(*stub, *options, &v1::SimulationService::Stub::GetJob, request, job);
     if (!status.ok()) {
       exit_code = report_failure(status, *options);
       return;
@@ -414,12 +411,11 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   cancel->callback([=, &exit_code] {
     resolve(*options);
     auto stub = connect(*options);
-    grpc::ClientContext context;
-    authorize(context, *options);
     v1::CancelJobRequest request;
     request.set_job_id(*cancel_id);
     v1::Job job;
-    const grpc::Status status = stub->CancelJob(&context, request, &job);
+    const grpc::Status status =
+        call(*stub, *options, &v1::SimulationService::Stub::CancelJob, request, job);
     if (!status.ok()) {
       exit_code = report_failure(status, *options);
       return;
@@ -507,10 +503,9 @@ void add_server_commands(CLI::App& app, int& exit_code) {
         description += (description.empty() ? "" : " ") + set;
       }
       *request.mutable_case_spec() = *spec;
-      grpc::ClientContext context;
-      authorize(context, *options);
       v1::Job job;
-      const grpc::Status status = stub->SubmitJob(&context, request, &job);
+      const grpc::Status status =
+          call(*stub, *options, &v1::SimulationService::Stub::SubmitJob, request, job);
       if (!status.ok()) {
         exit_code = report_failure(status, *options);
         return;
@@ -559,12 +554,11 @@ void add_server_commands(CLI::App& app, int& exit_code) {
       return;
     }
     auto stub = connect(*options);
-    grpc::ClientContext context;
-    authorize(context, *options);
     v1::ValidateCaseRequest request;
     *request.mutable_case_spec() = *spec;
     v1::ValidateCaseResponse response;
-    const grpc::Status status = stub->ValidateCase(&context, request, &response);
+    const grpc::Status status =
+        call(*stub, *options, &v1::SimulationService::Stub::ValidateCase, request, response);
     if (!status.ok()) {
       exit_code = report_failure(status, *options);
       return;

@@ -27,6 +27,18 @@ std::unique_ptr<v1::SimulationService::Stub> connect(const ServerOptions& option
 /// Adds the bearer token (if any) to a call.
 void authorize(grpc::ClientContext& context, const ServerOptions& options);
 
+/// One unary call with a fresh context carrying the options' token:
+/// (stub.*method)(&context, request, &response).
+template <typename Request, typename Response>
+grpc::Status call(v1::SimulationService::Stub& stub, const ServerOptions& options,
+                  grpc::Status (v1::SimulationService::Stub::*method)(grpc::ClientContext*,
+                                                                      const Request&, Response*),
+                  const Request& request, Response& response) {
+  grpc::ClientContext context;
+  authorize(context, options);
+  return (stub.*method)(&context, request, &response);
+}
+
 /// "INVALID_ARGUMENT: message" plus one line per field violation in the status details.
 std::string describe(const grpc::Status& status);
 
