@@ -14,7 +14,7 @@ void gas_face_fluxes(const gas::GasField& f, double voidage_floor, FaceFluxes& o
   const double area_x = g.dz() * g.thickness, area_z = g.dx() * g.thickness;
   for (int k = 0; k < g.nz; ++k) {
     for (int i = 0; i <= g.nx; ++i) {
-      const std::size_t a = g.cell(std::max(i - 1, 0), k), b = g.cell(std::min(i, g.nx - 1), k);
+      const auto [a, b] = g.x_face_cells(i, k);
       const std::size_t fu = g.x_face(i, k);
       out.eps_x[fu] = 0.5 * (eps(a) + eps(b));
       out.x[fu] = out.eps_x[fu] * f.u[fu] * area_x;
@@ -22,7 +22,7 @@ void gas_face_fluxes(const gas::GasField& f, double voidage_floor, FaceFluxes& o
   }
   for (int k = 0; k <= g.nz; ++k) {
     for (int i = 0; i < g.nx; ++i) {
-      const std::size_t a = g.cell(i, std::max(k - 1, 0)), b = g.cell(i, std::min(k, g.nz - 1));
+      const auto [a, b] = g.z_face_cells(i, k);
       const std::size_t fw = g.z_face(i, k);
       out.eps_z[fw] = 0.5 * (eps(a) + eps(b));
       out.z[fw] = out.eps_z[fw] * f.w[fw] * area_z;

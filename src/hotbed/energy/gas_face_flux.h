@@ -28,10 +28,7 @@
 
 namespace hotbed::energy {
 
-/// ε as the gas solver uses it: max(ε, floor) [-] (clamped below only, as gas_solver.cpp).
-inline double solver_voidage(double eps, double voidage_floor) {
-  return std::max(eps, voidage_floor);
-}
+using gas::solver_voidage;
 
 /// Face voidage and volume flux of every face of a grid (x-faces, then z-faces).
 struct FaceFluxes {

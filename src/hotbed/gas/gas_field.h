@@ -7,11 +7,17 @@
 //   voidage_old  ε of the previous gas step, for ∂ε/∂t in the continuity equation
 //   temperature  gas temperature at cell centres [K] (energy equation; constant without it)
 
+#include <algorithm>
 #include <vector>
 
 #include "hotbed/gas/gas_grid.h"
 
 namespace hotbed::gas {
+
+/// ε as the gas and energy solvers use it: clamped below at the floor, max(ε, floor) [-].
+inline double solver_voidage(double eps, double voidage_floor) {
+  return std::max(eps, voidage_floor);
+}
 
 struct GasField {
   GasGrid grid;

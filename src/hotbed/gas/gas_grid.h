@@ -10,7 +10,9 @@
 // Faces i = 0 and i = nx are the side walls, z-face k = 0 the distributor (inlet) and
 // k = nz the outlet.
 
+#include <algorithm>
 #include <cstddef>
+#include <utility>
 
 namespace hotbed::gas {
 
@@ -31,6 +33,15 @@ struct GasGrid {
   std::size_t cell(int i, int k) const { return static_cast<std::size_t>(i + nx * k); }
   std::size_t x_face(int i, int k) const { return static_cast<std::size_t>(i + (nx + 1) * k); }
   std::size_t z_face(int i, int k) const { return static_cast<std::size_t>(i + nx * k); }
+
+  /// The cells on either side of x-face (i, k) and of z-face (i, k); a boundary face has its one
+  /// cell twice. A face value of a cell field is the mean of the two.
+  std::pair<std::size_t, std::size_t> x_face_cells(int i, int k) const {
+    return {cell(std::max(i - 1, 0), k), cell(std::min(i, nx - 1), k)};
+  }
+  std::pair<std::size_t, std::size_t> z_face_cells(int i, int k) const {
+    return {cell(i, std::max(k - 1, 0)), cell(i, std::min(k, nz - 1))};
+  }
 
   double cell_x(int i) const { return (i + 0.5) * dx(); }
   double cell_z(int k) const { return (k + 0.5) * dz(); }

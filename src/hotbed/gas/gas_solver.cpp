@@ -161,8 +161,8 @@ void GasSolver::face_coefficients(const GasField& f, const MomentumExchange& m) 
   const GasGrid& g = grid_;
   const double floor = settings_.voidage_floor;
   for (std::size_t c = 0; c < g.cells(); ++c) {
-    eps_[c] = std::max(f.voidage[c], floor);
-    eps_old_[c] = std::max(f.voidage_old[c], floor);
+    eps_[c] = solver_voidage(f.voidage[c], floor);
+    eps_old_[c] = solver_voidage(f.voidage_old[c], floor);
   }
   const bool particles = !m.coefficient.empty();
   auto k_of = [&](std::size_t c) { return particles ? m.coefficient[c] : 0.0; };
@@ -170,7 +170,7 @@ void GasSolver::face_coefficients(const GasField& f, const MomentumExchange& m) 
   auto kvz_of = [&](std::size_t c) { return particles ? m.particle_momentum_z[c] : 0.0; };
   for (int k = 0; k < g.nz; ++k) {
     for (int i = 0; i <= g.nx; ++i) {
-      const std::size_t a = g.cell(std::max(i - 1, 0), k), b = g.cell(std::min(i, g.nx - 1), k);
+      const auto [a, b] = g.x_face_cells(i, k);
       const std::size_t fu = g.x_face(i, k);
       eps_u_[fu] = 0.5 * (eps_[a] + eps_[b]);
       k_u_[fu] = 0.5 * (k_of(a) + k_of(b));
@@ -179,7 +179,7 @@ void GasSolver::face_coefficients(const GasField& f, const MomentumExchange& m) 
   }
   for (int k = 0; k <= g.nz; ++k) {
     for (int i = 0; i < g.nx; ++i) {
-      const std::size_t a = g.cell(i, std::max(k - 1, 0)), b = g.cell(i, std::min(k, g.nz - 1));
+      const auto [a, b] = g.z_face_cells(i, k);
       const std::size_t fw = g.z_face(i, k);
       eps_w_[fw] = 0.5 * (eps_[a] + eps_[b]);
       k_w_[fw] = 0.5 * (k_of(a) + k_of(b));
