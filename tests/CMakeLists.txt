@@ -58,8 +58,8 @@ add_test(NAME slow.umf_curve
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/umf_curve)
 set_tests_properties(slow.umf_curve PROPERTIES LABELS slow TIMEOUT 3600)
 
-# The agglomeration trend with the inlet temperature on the reduced bed, three seeds (about
-# 15 minutes on two cores): docs/validation.md §13.
+# The agglomeration trend with the inlet temperature on the reduced bed, four seeds (about
+# 20 minutes on two cores): docs/validation.md §13.
 add_test(NAME slow.temperature_trend
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/temperature_trend.py
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/temperature_trend)

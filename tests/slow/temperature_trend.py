@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """PHYSICS.md §9 item 13: on the reduced bed (cases/trend_100C.json … trend_130C.json: 600 PE
-spheres, settled, then fluidized for 1 s by gas at 100, 110, 120 and 130 °C with heat transfer
-and solid bridges) the agglomerate count at the end rises with the inlet temperature,
-100 < 110 < 120 < 130 °C, for each of several seeds. Writes temperature_trend.csv and prints
+spheres at the inlet temperature, settled, fluidized for 3 s at 1.05 m/s by gas at 100, 110,
+120 and 130 °C, bridges growing from 0.25 s after gas-on) the agglomerate count at the end
+rises with the inlet temperature, 100 < 110 < 120 < 130 °C, for each of several seeds.
+docs/validation.md §13 gives the design and the counts. Writes temperature_trend.csv and prints
 the counts; exits 1 when the order fails for a seed.
 
-usage: temperature_trend.py HOTBED_CLI SOURCE_DIR OUT_DIR [--seeds 7 11 23] [--jobs 2]
+usage: temperature_trend.py HOTBED_CLI SOURCE_DIR OUT_DIR [--seeds 7 11 23 5] [--jobs 2]
 """
 import argparse
 import concurrent.futures
@@ -39,7 +40,7 @@ def main():
     parser.add_argument("cli")
     parser.add_argument("source")
     parser.add_argument("out")
-    parser.add_argument("--seeds", type=int, nargs="+", default=[7, 11, 23])
+    parser.add_argument("--seeds", type=int, nargs="+", default=[7, 11, 23, 5])
     parser.add_argument("--jobs", type=int, default=2)
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)

@@ -159,7 +159,7 @@ TEST(CaseToParams, ReportsEveryRangeErrorAtOnce) {
     "geometry": {"width_m": 0},
     "contact": {"normal_stiffness_n_per_m": -800, "restitution": 1.7, "friction": -0.1},
     "gas": {"cells_x": 0, "voidage_floor": 1},
-    "bridges": {"neck_cap": 0},
+    "bridges": {"neck_cap": 0, "start_delay_s": -0.1},
     "numerics": {"duration_s": -1},
     "output": {"stats_interval_s": 0, "log_bins": 0}
   })"),
@@ -178,6 +178,7 @@ TEST(CaseToParams, ReportsEveryRangeErrorAtOnce) {
                           "gas.cells_x",
                           "gas.voidage_floor",
                           "bridges.neck_cap",
+                          "bridges.start_delay_s",
                           "numerics.duration_s",
                           "output.stats_interval_s",
                           "output.log_bins"};

@@ -142,10 +142,10 @@ TEST(Restart, WithGasEqualsTheUninterruptedRunBitForBit) {
   EXPECT_EQ(read<double>(ra, "/profiles/voidage"), read<double>(rb, "/profiles/voidage"));
 }
 
-// The same bed hot (spheres at 190 °C, gas at 200 °C: μ_p of order 100 Pa s) with heat and
-// bridges judged continuously, and the glued body of small_case: at the split bridges are
-// growing in some contacts and an agglomerate exists, so the restart must carry the necks and
-// δmax of every contact, the bodies, the temperatures and the energy ledger.
+// The same bed hot (spheres at 130 °C, gas at 140 °C: μ_p of order 1e5 Pa s) with heat and
+// bridges judged continuously, and the glued body of small_case: at the split, 7.5 ms after
+// gas-on, bridges are growing in many contacts and an agglomerate exists, so the restart must
+// carry the necks and δmax of every contact, the bodies, the temperatures and the energy ledger.
 params::CaseParams hot_case(double duration) {
   params::CaseParams p = small_gas_case(duration);
   p.energy.enabled = true;
@@ -153,8 +153,8 @@ params::CaseParams hot_case(double duration) {
   p.bridges.judgement = params::BridgeJudgement::kContinuous;
   p.insertion.region_max = Vec3(p.geometry.width, p.geometry.thickness, 0.045);
   p.settling.duration = 0.03;  // a packed bed: many contacts
-  p.gas.inlet_temperature = 473.15;
-  for (auto& species : p.insertion.species) species.temperature = 463.15;
+  p.gas.inlet_temperature = 413.15;
+  for (auto& species : p.insertion.species) species.temperature = 403.15;
   return p;
 }
 

@@ -355,6 +355,8 @@ class Converter {
     }
     HOTBED_TAKE(out.neck_cap, b, neck_cap);
     check_.in_interval("bridges.neck_cap", out.neck_cap, 0.0, 1.0, true, false);
+    HOTBED_TAKE(out.start_delay, b, start_delay_s);
+    check_.non_negative("bridges.start_delay_s", out.start_delay);
   }
 
   void numerics(const v1::Numerics& n, params::NumericsParams& out) {
@@ -535,6 +537,7 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
                        ? v1::BRIDGE_JUDGEMENT_CONTINUOUS
                        : v1::BRIDGE_JUDGEMENT_AT_SEPARATION);
   b->set_neck_cap(p.bridges.neck_cap);
+  b->set_start_delay_s(p.bridges.start_delay);
 
   v1::Agglomerates* a = s.mutable_agglomerates();
   for (const auto& group : p.agglomerates.glue_groups) {

@@ -131,7 +131,8 @@ struct BridgeParams {
   bool enabled = true;
   BridgeRadius radius = BridgeRadius::kReduced;
   BridgeJudgement judgement = BridgeJudgement::kAtSeparation;
-  double neck_cap = 0.3;  ///< x ≤ neck_cap · r_min
+  double neck_cap = 0.3;     ///< x ≤ neck_cap · r_min
+  double start_delay = 0.0;  ///< [s] after settling before bridges grow
 };
 
 /// Agglomerates made at the start by gluing chosen particles into rigid bodies.

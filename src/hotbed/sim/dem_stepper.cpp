@@ -60,11 +60,11 @@ void DemStepper::prepare(SimulationState& s) {
   s.wall_shear = wall_shear;
 }
 
-Status DemStepper::step(SimulationState& s, ParticleForcing* forcing) {
+Status DemStepper::step(SimulationState& s, ParticleForcing* forcing, bool bridging) {
   team_ = threads_for(s.particles.size(), threads_);
   const bool moved_far = integrate_first_half(s);
   if (moved_far) rebuild_neighbors(s);
-  compute_pair_forces(s, true);
+  compute_pair_forces(s, true, bridging);
   finish_forces_and_integrate(s, true, forcing);
   ++s.step;
   s.time = static_cast<double>(s.step) * dt_;
@@ -167,7 +167,7 @@ std::vector<std::int32_t> DemStepper::sort_spatially(SimulationState& s) const {
 }
 
 void DemStepper::compute_forces(SimulationState& s) {
-  compute_pair_forces(s, false);
+  compute_pair_forces(s, false, false);
   finish_forces_and_integrate(s, false, nullptr);
 }
 
@@ -195,7 +195,7 @@ void DemStepper::update_ranges(const neighbor::VerletList& list) {
   ranges_particles_ = list.particles();
 }
 
-void DemStepper::compute_pair_forces(SimulationState& s, bool advance) {
+void DemStepper::compute_pair_forces(SimulationState& s, bool advance, bool bridging) {
   auto& p = s.particles;
   const auto& list = s.neighbors;
   auto& h = s.pairs;
@@ -214,7 +214,7 @@ void DemStepper::compute_pair_forces(SimulationState& s, bool advance) {
     ended.clear();
     judged.clear();
     sinters.clear();
-    const bool bridges = advance && bridges_.enabled();
+    const bool bridges = advance && bridging && bridges_.enabled();
     std::fill(force + range.begin, force + range.j_end, Vec3::Zero());
     std::fill(torque + range.begin, torque + range.j_end, Vec3::Zero());
     const int begin = range.begin;

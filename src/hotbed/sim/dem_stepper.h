@@ -39,9 +39,10 @@ class DemStepper {
   /// Builds the neighbour list and the forces of the current positions (before the first step).
   void prepare(SimulationState& s);
   /// Advances one DEM step; `forcing`, when given, adds its forces to this step's. With solid
-  /// bridges, the pairs judged sintered in the step are merged into one body at its end; an
-  /// Error only for a merge that fails (a bug, not physics), the step itself being done.
-  Status step(SimulationState& s, ParticleForcing* forcing = nullptr);
+  /// bridges and `bridging`, the bridges grow and are judged, and the pairs judged sintered in
+  /// the step are merged into one body at its end; an Error only for a merge that fails (a bug,
+  /// not physics), the step itself being done.
+  Status step(SimulationState& s, ParticleForcing* forcing = nullptr, bool bridging = true);
 
   /// Threads worth using for `particles` spheres: below kMinParticlesPerThread spheres per
   /// thread the synchronisation of a step costs more than the thread saves. A pure function of
@@ -65,9 +66,9 @@ class DemStepper {
   /// Pair, wall and gravity forces for the current positions (no kick, no history change
   /// that lasts, no bridges).
   void compute_forces(SimulationState& s);
-  /// Sphere–sphere forces; `advance` (a real step) also grows and judges bridges and records
-  /// the contacts that ended.
-  void compute_pair_forces(SimulationState& s, bool advance);
+  /// Sphere–sphere forces; `advance` (a real step) records the contacts that ended and, with
+  /// `bridging`, grows and judges the bridges.
+  void compute_pair_forces(SimulationState& s, bool advance, bool bridging);
   /// Hands the step's judged contacts to the state and merges the sintered pairs.
   Status finish_bridges(SimulationState& s);
   /// Sums the thread buffers, adds walls, gravity and `forcing`, and with `kick` the second

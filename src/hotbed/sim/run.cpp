@@ -35,6 +35,7 @@ std::int64_t steps_per(double interval, double dt) {
 // The schedule of one run in whole DEM steps.
 struct Schedule {
   std::int64_t settle_steps = 0;
+  std::int64_t bridge_steps = 0;  ///< the first step in which bridges grow
   std::int64_t total_steps = 0;
   std::int64_t stats_every = 0;
   std::int64_t snapshot_every = 0;
@@ -46,6 +47,7 @@ struct Schedule {
     Schedule s;
     s.cfd_every = std::max<std::int64_t>(1, std::llround(p.numerics.cfd_time_step / dt));
     s.settle_steps = p.settling.enabled ? std::llround(p.settling.duration / dt) : 0;
+    s.bridge_steps = s.settle_steps + std::llround(p.bridges.start_delay / dt);
     s.total_steps = s.settle_steps + std::llround(p.numerics.duration / dt);
     s.stats_every = steps_per(p.output.stats_interval, dt);
     s.snapshot_every = steps_per(p.output.snapshot_interval, dt);
@@ -326,7 +328,9 @@ Status Runner::advance() {
   if (gas_flows() && (state_.step - schedule_.settle_steps) % schedule_.cfd_every == 0) {
     if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps); !s.ok()) return s;
   }
-  return stepper_.step(state_, gas_flows() ? &*gas_ : nullptr);
+  // Settling only prepares the packing: bridges grow from its end (or later, by the case).
+  const bool bridging = state_.step >= schedule_.bridge_steps;
+  return stepper_.step(state_, gas_flows() ? &*gas_ : nullptr, bridging);
 }
 
 Status Runner::write_snapshot() {

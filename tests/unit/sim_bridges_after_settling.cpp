@@ -1,0 +1,52 @@
+// Settling only prepares the packing (docs/model.md §20): solid bridges grow from its end, as
+// the gas flows from it. A bed of hot spheres (130 °C, far above the softening point, where a
+// resting contact sinters within a millisecond) settles without a single bridge; once the run
+// proper begins, its resting contacts grow necks.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "hotbed/io/hdf5_file.h"
+#include "hotbed/sim/run.h"
+
+using namespace hotbed;
+namespace fs = std::filesystem;
+
+TEST(BridgesAfterSettling, NoNeckGrowsWhileTheBedSettles) {
+  constexpr double kSettle = 0.06;
+  params::CaseParams p;
+  p.gas.enabled = p.energy.enabled = false;
+  p.bridges.enabled = true;
+  p.geometry.width = 0.01;
+  p.geometry.height = 0.03;
+  p.insertion.species = {{60, 1.0e-3, 0, 403.15}, {60, 0.8e-3, 0, 403.15}};
+  p.numerics.dem_time_step = 2e-6;
+  p.settling.enabled = true;
+  p.settling.duration = kSettle;
+  p.numerics.duration = 0.01;
+  p.output.stats_interval = 0.005;
+  p.output.snapshot_interval = 0.0;
+  p.output.checkpoint_interval = 0.0;
+  const fs::path dir = fs::temp_directory_path() / "hotbed_bridges_after_settling";
+  fs::remove_all(dir);
+  sim::RunOptions o;
+  o.output_dir = dir;
+  o.threads = 1;
+  sim::Observer quiet;
+  auto run = sim::run(p, o, quiet);
+  ASSERT_TRUE(run.ok()) << run.error().to_string();
+
+  auto f = io::Hdf5File::open(dir / "results.h5");
+  ASSERT_TRUE(f.ok());
+  const auto time = *f->read<double>("/timeseries/time");
+  const auto bridges = *f->read<std::int64_t>("/timeseries/bridges");
+  const auto contacts = *f->read<std::int64_t>("/timeseries/contacts");
+  ASSERT_EQ(time.size(), bridges.size());
+  for (std::size_t k = 0; k < time.size(); ++k) {
+    if (time[k] > kSettle + 1e-12) continue;
+    EXPECT_EQ(bridges[k], 0) << "a bridge grew during settling, t = " << time[k] << " s";
+  }
+  EXPECT_GT(contacts.back(), 60) << "the settled bed rests on its contacts";
+  EXPECT_GT(bridges.back(), contacts.back() / 2) << "resting hot contacts grow necks";
+  fs::remove_all(dir);
+}
