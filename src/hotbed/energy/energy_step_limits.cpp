@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "hotbed/gas/gas_grid.h"
 #include "hotbed/gas/gas_properties.h"
 #include "hotbed/params/field_checks.h"
 
@@ -13,8 +14,8 @@ Status check_time_step(const params::CaseParams& params) {
   const params::GasParams& gp = params.gas;
   const double dt = params.numerics.cfd_time_step;
   if (!gp.enabled || !params.energy.enabled || gp.cells_x < 1 || gp.cells_z < 1) return {};
-  const double dx = params.geometry.width / gp.cells_x;
-  const double dz = params.geometry.height / gp.cells_z;
+  const gas::GasGrid grid = gas::GasGrid::of(params);
+  const double dx = grid.dx(), dz = grid.dz();
   const gas::GasProperties gas = gas::gas_properties(gp);
   const double alpha = gas.conductivity / (gas.density * gas.heat_capacity);
   if (!(dt > 0.0) || !(dx > 0.0) || !(dz > 0.0) || !(alpha > 0.0) || !std::isfinite(dt) ||

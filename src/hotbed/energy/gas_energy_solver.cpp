@@ -15,24 +15,9 @@ namespace {
 // so the product is U to an ulp; anything else is a field from another inlet velocity.
 constexpr double kInletTolerance = 1e-9;
 
-gas::GasGrid case_grid(const params::CaseParams& p) {
-  gas::GasGrid g;
-  g.nx = p.gas.cells_x;
-  g.nz = p.gas.cells_z;
-  g.width = p.geometry.width;
-  g.height = p.geometry.height;
-  g.thickness = p.geometry.thickness;
-  return g;
-}
-
-bool same_grid(const gas::GasGrid& a, const gas::GasGrid& b) {
-  return a.nx == b.nx && a.nz == b.nz && a.width == b.width && a.height == b.height &&
-         a.thickness == b.thickness;
-}
-
 GasEnergySolver from_case(const params::CaseParams& p) {
   const gas::GasProperties gas = gas::gas_properties(p.gas);
-  return GasEnergySolver(case_grid(p), gas.density, gas.heat_capacity, gas.conductivity,
+  return GasEnergySolver(gas::GasGrid::of(p), gas.density, gas.heat_capacity, gas.conductivity,
                          p.gas.inlet_superficial_velocity, p.gas.inlet_temperature,
                          p.gas.voidage_floor);
 }
@@ -78,7 +63,7 @@ Status GasEnergySolver::step(gas::GasField& f, const std::vector<double>& uptake
     return Error{"gas energy time step must be positive and finite, got " +
                  params::format_number(dt)};
   }
-  if (!same_grid(f.grid, g) || f.u.size() != g.x_faces() || f.w.size() != g.z_faces() ||
+  if (f.grid != g || f.u.size() != g.x_faces() || f.w.size() != g.z_faces() ||
       f.voidage.size() != g.cells() || f.voidage_old.size() != g.cells() ||
       f.temperature.size() != g.cells()) {
     return Error{"gas field does not match the energy solver's grid of " + std::to_string(g.nx) +

@@ -14,6 +14,8 @@
 #include <cstddef>
 #include <utility>
 
+#include "hotbed/params/case_params.h"
+
 namespace hotbed::gas {
 
 struct GasGrid {
@@ -45,6 +47,14 @@ struct GasGrid {
 
   double cell_x(int i) const { return (i + 0.5) * dx(); }
   double cell_z(int k) const { return (k + 0.5) * dz(); }
+
+  /// The case's grid: gas.cells_x × gas.cells_z over the bed's width, height and thickness.
+  static GasGrid of(const params::CaseParams& p) {
+    return GasGrid{p.gas.cells_x, p.gas.cells_z, p.geometry.width, p.geometry.height,
+                   p.geometry.thickness};
+  }
+
+  bool operator==(const GasGrid&) const = default;
 };
 
 }  // namespace hotbed::gas

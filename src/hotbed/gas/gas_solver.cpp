@@ -19,21 +19,6 @@ inline double advection(double a, double phi_m, double phi_c, double phi_p, doub
   return a > 0.0 ? a * (phi_c - phi_m) / h : a * (phi_p - phi_c) / h;
 }
 
-bool same_grid(const GasGrid& a, const GasGrid& b) {
-  return a.nx == b.nx && a.nz == b.nz && a.width == b.width && a.height == b.height &&
-         a.thickness == b.thickness;
-}
-
-GasGrid case_grid(const params::CaseParams& p) {
-  GasGrid g;
-  g.nx = p.gas.cells_x;
-  g.nz = p.gas.cells_z;
-  g.width = p.geometry.width;
-  g.height = p.geometry.height;
-  g.thickness = p.geometry.thickness;
-  return g;
-}
-
 GasSolverSettings case_settings(const params::CaseParams& p) {
   GasSolverSettings s;
   s.inlet_superficial_velocity = p.gas.inlet_superficial_velocity;
@@ -115,7 +100,7 @@ struct GasSolver::PressureSystem {
 };
 
 GasSolver::GasSolver(const params::CaseParams& params)
-    : GasSolver(case_grid(params), gas_properties(params.gas), case_settings(params)) {}
+    : GasSolver(GasGrid::of(params), gas_properties(params.gas), case_settings(params)) {}
 
 GasSolver::GasSolver(const GasGrid& grid, const GasProperties& properties,
                      const GasSolverSettings& settings)
@@ -378,7 +363,7 @@ Status GasSolver::step(GasField& field, const MomentumExchange& exchange, double
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     return Error{"gas time step must be positive and finite, got " + params::format_number(dt)};
   }
-  if (!same_grid(field.grid, g) || field.u.size() != g.x_faces() || field.w.size() != g.z_faces() ||
+  if (field.grid != g || field.u.size() != g.x_faces() || field.w.size() != g.z_faces() ||
       field.pressure.size() != g.cells() || field.voidage.size() != g.cells() ||
       field.voidage_old.size() != g.cells()) {
     return Error{"gas field does not match the solver's grid of " + std::to_string(g.nx) + " x " +

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hotbed/gas/gas_grid.h"
 #include "hotbed/params/field_checks.h"
 
 namespace hotbed::gas {
@@ -30,8 +31,8 @@ Status check_time_step(const params::CaseParams& params) {
   const params::GasParams& gp = params.gas;
   const double dt = params.numerics.cfd_time_step;
   if (!gp.enabled || gp.cells_x < 1 || gp.cells_z < 1) return {};
-  const double dx = params.geometry.width / gp.cells_x;
-  const double dz = params.geometry.height / gp.cells_z;
+  const GasGrid grid = GasGrid::of(params);
+  const double dx = grid.dx(), dz = grid.dz();
   const GasProperties gas = gas_properties(gp);
   const double nu = gas.kinematic_viscosity();
   const double floor = gp.voidage_floor;
