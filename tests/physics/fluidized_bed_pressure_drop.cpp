@@ -17,6 +17,7 @@
 
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/sim/run.h"
+#include "run_in_fresh_dir.h"
 #include "two_body_setup.h"
 
 using namespace hotbed;
@@ -50,12 +51,7 @@ params::CaseParams reference_bed() {
 
 TEST(FluidizedBed, TimeAveragedPressureDropEqualsBedWeight) {
   const fs::path dir = fs::temp_directory_path() / "hotbed_fluidized_bed";
-  fs::remove_all(dir);
-  sim::RunOptions options;
-  options.output_dir = dir;
-  options.threads = 2;
-  sim::Observer quiet;
-  auto run = sim::run(reference_bed(), options, quiet);
+  auto run = test_support::run_in_fresh_dir(reference_bed(), dir, 2);
   ASSERT_TRUE(run.ok()) << run.error().to_string();
 
   auto file = io::Hdf5File::open(dir / "results.h5");

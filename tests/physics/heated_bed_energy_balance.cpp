@@ -16,6 +16,7 @@
 
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/sim/run.h"
+#include "run_in_fresh_dir.h"
 
 using namespace hotbed;
 namespace fs = std::filesystem;
@@ -37,12 +38,7 @@ TEST(HeatedBed, EnergyBalanceCloses) {
   p.output.snapshot_interval = 0.0;
   p.output.checkpoint_interval = 0.0;
   const fs::path dir = fs::temp_directory_path() / "hotbed_heated_bed";
-  fs::remove_all(dir);
-  sim::RunOptions o;
-  o.output_dir = dir;
-  o.threads = 1;
-  sim::Observer quiet;
-  auto run = sim::run(p, o, quiet);
+  auto run = test_support::run_in_fresh_dir(p, dir);
   ASSERT_TRUE(run.ok()) << run.error().to_string();
 
   auto f = io::Hdf5File::open(dir / "results.h5");

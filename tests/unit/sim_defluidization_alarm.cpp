@@ -9,6 +9,7 @@
 
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/sim/run.h"
+#include "run_in_fresh_dir.h"
 
 using namespace hotbed;
 namespace fs = std::filesystem;
@@ -43,12 +44,8 @@ params::CaseParams packed_bed(double u) {
 
 TEST(DefluidizationAlarm, RaisedOnceForABedTheGasCannotCarry) {
   const fs::path dir = fs::temp_directory_path() / "hotbed_defluidization_alarm";
-  fs::remove_all(dir);
   Alarms alarms;
-  sim::RunOptions o;
-  o.output_dir = dir;
-  o.threads = 1;
-  auto run = sim::run(packed_bed(0.1), o, alarms);
+  auto run = test_support::run_in_fresh_dir(packed_bed(0.1), dir, 1, alarms);
   ASSERT_TRUE(run.ok()) << run.error().to_string();
   ASSERT_EQ(alarms.raised.size(), 1u) << "one alarm, not one per frame";
   EXPECT_GE(alarms.raised[0].index, 0.5);
