@@ -18,6 +18,19 @@ void stamp_now(v1::JobEvent& event) {
   event.mutable_time()->set_nanos(static_cast<std::int32_t>(nanos.count()));
 }
 
+void copy_histogram(const stats::Histogram& from, v1::Histogram* to) {
+  to->mutable_bin_edges()->Add(from.edges.begin(), from.edges.end());
+  to->mutable_counts()->Add(from.counts.begin(), from.counts.end());
+}
+
+void copy_profiles(const stats::VerticalProfiles& from, v1::VerticalProfiles* to) {
+  to->mutable_z_m()->Add(from.z.begin(), from.z.end());
+  to->mutable_voidage()->Add(from.voidage.begin(), from.voidage.end());
+  to->mutable_gas_temperature_k()->Add(from.gas_temperature.begin(), from.gas_temperature.end());
+  to->mutable_particle_temperature_k()->Add(from.particle_temperature.begin(),
+                                            from.particle_temperature.end());
+}
+
 }  // namespace
 
 v1::JobProgress progress_message(const sim::Progress& progress, double earlier_wall_seconds) {
@@ -66,10 +79,15 @@ v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<doubl
     f->set_bed_height_m(frame.bed->bed_height);
     f->set_bubble_fraction(frame.bed->bubble_fraction);
   }
-  v1::Histogram* sizes = f->mutable_agglomerate_size();
-  sizes->mutable_bin_edges()->Add(size_edges.begin(), size_edges.end());
-  sizes->mutable_counts()->Add(frame.agglomerate_size_counts.begin(),
-                               frame.agglomerate_size_counts.end());
+  copy_histogram(stats::Histogram{size_edges, frame.agglomerate_size_counts},
+                 f->mutable_agglomerate_size());
+  if (!frame.agglomerate_mass.edges.empty())
+    copy_histogram(frame.agglomerate_mass, f->mutable_agglomerate_mass());
+  if (!frame.contact_time.edges.empty())
+    copy_histogram(frame.contact_time, f->mutable_contact_time());
+  if (frame.cohesion_force) copy_histogram(*frame.cohesion_force, f->mutable_cohesion_force());
+  if (frame.repulsion_force) copy_histogram(*frame.repulsion_force, f->mutable_repulsion_force());
+  if (frame.profiles) copy_profiles(*frame.profiles, f->mutable_profiles());
   *f->mutable_progress() = progress;
   return event;
 }

@@ -28,10 +28,11 @@ inline constexpr std::string_view kAlarmEventKind = "alarm";
 /// this run's steps per wall-clock second (0 while unknown).
 v1::JobProgress progress_message(const sim::Progress& progress, double earlier_wall_seconds);
 
-/// One stats frame as a JobEvent: the fields FrameStats knows (the gas fields when the case has
-/// gas; ΔP from when the gas flows), the agglomerate-size histogram with `size_edges`
-/// (stats::agglomerate_size_edges), the progress. The bridge fields stay unset. The time stamp
-/// is now.
+/// One stats frame as a JobEvent: the fields FrameStats knows (the gas fields and profiles when
+/// the case has gas, ΔP from when the gas flows; the bridge count and force histograms when it
+/// has bridges), the agglomerate-size histogram with `size_edges`
+/// (stats::agglomerate_size_edges), the mass and contact-time histograms, the progress. The time
+/// stamp is now.
 v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<double>& size_edges,
                          const v1::JobProgress& progress);
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -73,6 +74,28 @@ std::string sphere_case(double duration_s, double stats_interval_s, double check
          std::to_string(stats_interval_s) +
          R"(, "snapshot_interval_s": 0, "checkpoint_interval_s": )" +
          std::to_string(checkpoint_interval_s) + R"( }
+})";
+}
+
+// 120 spheres at 130 °C, settled, then fluidized by gas at 130 °C with heat and bridges on: resting
+// hot contacts grow necks within milliseconds and, judged continuously, sinter as they unload, so
+// every distribution has counts. About a second.
+std::string hot_bed_case() {
+  return R"({
+  "name": "hot_bed", "seed": 3,
+  "particles": { "source": "PARTICLE_SOURCE_RANDOM", "species": [
+    { "count": 60, "diameter_m": 0.001, "temperature_k": 403.15 },
+    { "count": 60, "diameter_m": 0.0008, "temperature_k": 403.15 } ] },
+  "geometry": { "width_m": 0.01, "thickness_m": 0.001, "height_m": 0.03 },
+  "contact": { "normal_stiffness_n_per_m": 800, "restitution": 0.9, "friction": 0.3 },
+  "gravity": { "enabled": true },
+  "gas": { "enabled": true, "cells_x": 3, "cells_z": 9, "inlet_superficial_velocity_m_per_s": 1.05,
+           "inlet_temperature_k": 403.15 },
+  "energy": { "enabled": true },
+  "bridges": { "enabled": true, "judgement": "BRIDGE_JUDGEMENT_CONTINUOUS" },
+  "numerics": { "dem_time_step_s": 2e-6, "cfd_time_step_s": 1e-4, "duration_s": 0.1 },
+  "settling": { "enabled": true, "duration_s": 0.03 },
+  "output": { "stats_interval_s": 0.01, "snapshot_interval_s": 0, "checkpoint_interval_s": 0 }
 })";
 }
 
@@ -281,6 +304,74 @@ TEST_F(WorkerPoolTest, ASubmittedJobRunsToSucceededWithItsEvents) {
   std::vector<std::int64_t> expected(d.seqs.begin(), d.seqs.end());
   EXPECT_EQ(watcher.seqs, expected);
   EXPECT_TRUE(watcher.closed);
+}
+
+// The stream carries the statistics of PHYSICS.md §7 that results.h5 holds: each frame's
+// distributions and vertical profiles are the file's rows, value for value.
+TEST_F(WorkerPoolTest, StreamedFramesCarryTheDistributionsAndProfilesOfTheResults) {
+  const std::string id = submit(hot_bed_case());
+  auto pool = make_pool();
+  pool->start();
+  pool->notify();
+  ASSERT_TRUE(wait_end(id, JobState::kSucceeded)) << get(id).error;
+  const fs::path results = job_dir(id) / "results.h5";
+
+  std::vector<v1::StatsFrame> frames;
+  for (const auto& e : events(id).events)
+    if (e.has_stats_frame()) frames.push_back(e.stats_frame());
+  ASSERT_EQ(frames.size(), 14u);  // t = 0, 0.01, …, 0.13 s
+
+  using Pick = const v1::Histogram& (v1::StatsFrame::*)() const;
+  for (const auto& [name, pick] :
+       {std::pair<std::string, Pick>{"agglomerate_mass", &v1::StatsFrame::agglomerate_mass},
+        std::pair<std::string, Pick>{"contact_time", &v1::StatsFrame::contact_time},
+        std::pair<std::string, Pick>{"cohesion_force", &v1::StatsFrame::cohesion_force},
+        std::pair<std::string, Pick>{"repulsion_force", &v1::StatsFrame::repulsion_force}}) {
+    SCOPED_TRACE(name);
+    const auto edges = read<double>(results, "/distributions/" + name + "/bin_edges");
+    const auto counts = read<std::int64_t>(results, "/distributions/" + name + "/counts");
+    const std::size_t bins = edges.size() - 1;
+    ASSERT_EQ(counts.size(), frames.size() * bins);
+    std::int64_t total = 0;
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const v1::Histogram& h = (frames[k].*pick)();
+      ASSERT_EQ(std::vector<double>(h.bin_edges().begin(), h.bin_edges().end()), edges);
+      const std::vector<std::int64_t> row(counts.begin() + k * bins,
+                                          counts.begin() + (k + 1) * bins);
+      EXPECT_EQ(std::vector<std::int64_t>(h.counts().begin(), h.counts().end()), row)
+          << "frame " << k;
+      for (auto c : row) total += c;
+    }
+    EXPECT_GT(total, 0) << "the hot bed fills every distribution";
+  }
+
+  const auto z = read<double>(results, "/profiles/z");
+  ASSERT_EQ(z.size(), 9u);
+  using Column = const google::protobuf::RepeatedField<double>& (v1::VerticalProfiles::*)() const;
+  for (const auto& [name, pick] :
+       {std::pair<std::string, Column>{"voidage", &v1::VerticalProfiles::voidage},
+        std::pair<std::string, Column>{"gas_temperature", &v1::VerticalProfiles::gas_temperature_k},
+        std::pair<std::string, Column>{"particle_temperature",
+                                       &v1::VerticalProfiles::particle_temperature_k}}) {
+    SCOPED_TRACE(name);
+    const auto rows = read<double>(results, "/profiles/" + name);
+    ASSERT_EQ(rows.size(), frames.size() * z.size());
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const v1::VerticalProfiles& v = frames[k].profiles();
+      ASSERT_EQ(std::vector<double>(v.z_m().begin(), v.z_m().end()), z);
+      const auto& column = (v.*pick)();
+      ASSERT_EQ(column.size(), static_cast<int>(z.size()));
+      for (std::size_t r = 0; r < z.size(); ++r) {
+        const double file = rows[k * z.size() + r];
+        if (std::isnan(file))
+          EXPECT_TRUE(std::isnan(column[r])) << "frame " << k << ", row " << r;
+        else
+          EXPECT_EQ(column[r], file) << "frame " << k << ", row " << r;
+      }
+    }
+  }
+  // The hot gas enters the bottom row at the inlet temperature.
+  EXPECT_NEAR(frames.back().profiles().gas_temperature_k(0), 403.15, 1.0);
 }
 
 TEST_F(WorkerPoolTest, SeveralJobsRunSideBySide) {

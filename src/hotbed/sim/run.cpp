@@ -129,10 +129,15 @@ class Runner {
   /// took in the current CFD step (which the gas gives up in the next one), and the change of
   /// the gas and particle enthalpies since gas-on: in − out = both changes − pending.
   std::vector<std::pair<std::string, double>> energy_accounting() const;
-  /// contact_time (contacts ended since the last frame), agglomerate_mass (bodies by mass, log
-  /// bins 1e-7 … 1e-3 kg), and with bridges cohesion_force (the
+  /// The frame's log-binned distributions: contact_time (contacts ended since the last frame),
+  /// agglomerate_mass (bodies by mass, 1e-7 … 1e-3 kg), and with bridges cohesion_force (the
   /// bridged contacts now, `cohesion`) and repulsion_force (f_rep,max of those judged since).
-  Status write_contact_distributions(const std::vector<double>& cohesion);
+  /// What was counted belongs to this frame: the pending lists start afresh.
+  void add_distributions(stats::FrameStats& f, const std::vector<double>& cohesion);
+  /// The frame's vertical profiles, in a case with gas.
+  void add_profiles(stats::FrameStats& f) const;
+  /// Appends the frame to results.h5: its timeseries row, profiles and distributions.
+  Status write_frame(const stats::FrameStats& f);
 
   const params::CaseParams& p_;
   const RunOptions& options_;
@@ -212,29 +217,9 @@ Status Runner::emit_frame() {
     f.bridges = static_cast<std::int64_t>(cohesion.size());
     f.sintered_pairs = state_.sintered_pairs;
   }
-  if (Status s = write_contact_distributions(cohesion); !s.ok()) return s;
-  if (Status s = results_->append_timeseries(timeseries_row(f, state_.merge_energy_loss)); !s.ok())
-    return s;
-  if (f.bed) {
-    const gas::GasGrid& g = state_.gas.grid;
-    std::vector<double> z(g.nz);
-    for (int k = 0; k < g.nz; ++k) z[k] = g.cell_z(k);
-    if (Status s = results_->append_profile("voidage", z, f.bed->voidage_profile); !s.ok())
-      return s;
-    if (Status s = results_->append_profile("gas_temperature", z,
-                                            stats::gas_temperature_profile(state_.gas));
-        !s.ok())
-      return s;
-    if (Status s = results_->append_profile(
-            "particle_temperature", z, stats::particle_temperature_profile(g, state_.particles));
-        !s.ok())
-      return s;
-  }
-  const auto edges = stats::agglomerate_size_edges(p_.output.agglomerate_size_bins);
-  if (Status s =
-          results_->append_distribution("agglomerate_size", edges, f.agglomerate_size_counts);
-      !s.ok())
-    return s;
+  add_distributions(f, cohesion);
+  add_profiles(f);
+  if (Status s = write_frame(f); !s.ok()) return s;
   ++state_.frames_written;
   last_frame_step_ = state_.step;
 
@@ -253,35 +238,59 @@ Status Runner::emit_frame() {
   return {};
 }
 
-Status Runner::write_contact_distributions(const std::vector<double>& cohesion) {
+void Runner::add_distributions(stats::FrameStats& f, const std::vector<double>& cohesion) {
   const int bins = p_.output.log_bins;
-  const auto times = stats::log_bin_edges(stats::kContactTimeLow, stats::kContactTimeHigh, bins);
-  if (Status s = results_->append_distribution(
-          "contact_time", times, stats::log_histogram(state_.ended_contact_times, times));
-      !s.ok())
-    return s;
-  // Agglomerates (bodies of two or more spheres) by mass.
-  const auto masses =
-      stats::log_bin_edges(stats::kAgglomerateMassLow, stats::kAgglomerateMassHigh, bins);
-  if (Status s = results_->append_distribution("agglomerate_mass", masses,
-                                               stats::log_histogram(state_.bodies.mass, masses));
-      !s.ok())
-    return s;
+  const auto binned = [](const std::vector<double>& values, double lo, double hi, int n) {
+    stats::Histogram h{stats::log_bin_edges(lo, hi, n), {}};
+    h.counts = stats::log_histogram(values, h.edges);
+    return h;
+  };
+  f.contact_time = binned(state_.ended_contact_times, stats::kContactTimeLow,
+                                 stats::kContactTimeHigh, bins);
+  f.agglomerate_mass = binned(state_.bodies.mass, stats::kAgglomerateMassLow,
+                                     stats::kAgglomerateMassHigh, bins);
   if (p_.bridges.enabled) {
-    const auto forces = stats::log_bin_edges(stats::kForceLow, stats::kForceHigh, bins);
-    if (Status s = results_->append_distribution("cohesion_force", forces,
-                                                 stats::log_histogram(cohesion, forces));
-        !s.ok())
-      return s;
-    if (Status s = results_->append_distribution(
-            "repulsion_force", forces, stats::log_histogram(state_.judged_repulsion, forces));
-        !s.ok())
-      return s;
+    f.cohesion_force = binned(cohesion, stats::kForceLow, stats::kForceHigh, bins);
+    f.repulsion_force =
+        binned(state_.judged_repulsion, stats::kForceLow, stats::kForceHigh, bins);
   }
-  // What was counted belongs to this frame.
   state_.ended_contact_times.clear();
   state_.judged_cohesion.clear();
   state_.judged_repulsion.clear();
+}
+
+void Runner::add_profiles(stats::FrameStats& f) const {
+  if (!f.bed) return;
+  const gas::GasGrid& g = state_.gas.grid;
+  stats::VerticalProfiles profiles;
+  profiles.z.resize(g.nz);
+  for (int k = 0; k < g.nz; ++k) profiles.z[k] = g.cell_z(k);
+  profiles.voidage = f.bed->voidage_profile;
+  profiles.gas_temperature = stats::gas_temperature_profile(state_.gas);
+  profiles.particle_temperature = stats::particle_temperature_profile(g, state_.particles);
+  f.profiles = std::move(profiles);
+}
+
+Status Runner::write_frame(const stats::FrameStats& f) {
+  if (Status s = results_->append_timeseries(timeseries_row(f, state_.merge_energy_loss)); !s.ok())
+    return s;
+  if (f.profiles) {
+    const stats::VerticalProfiles& v = *f.profiles;
+    for (const auto& [name, values] : {std::pair{"voidage", &v.voidage},
+                                       std::pair{"gas_temperature", &v.gas_temperature},
+                                       std::pair{"particle_temperature", &v.particle_temperature}})
+      if (Status s = results_->append_profile(name, v.z, *values); !s.ok()) return s;
+  }
+  const stats::Histogram sizes{stats::agglomerate_size_edges(p_.output.agglomerate_size_bins),
+                               f.agglomerate_size_counts};
+  std::vector<std::pair<const char*, const stats::Histogram*>> distributions = {
+      {"agglomerate_size", &sizes},
+      {"contact_time", &f.contact_time},
+      {"agglomerate_mass", &f.agglomerate_mass}};
+  if (f.cohesion_force) distributions.emplace_back("cohesion_force", &*f.cohesion_force);
+  if (f.repulsion_force) distributions.emplace_back("repulsion_force", &*f.repulsion_force);
+  for (const auto& [name, h] : distributions)
+    if (Status s = results_->append_distribution(name, h->edges, h->counts); !s.ok()) return s;
   return {};
 }
 

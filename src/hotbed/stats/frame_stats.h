@@ -6,6 +6,10 @@
 //   contacts       sphere–sphere pairs that overlap (members of one body excluded)
 //   wall_contacts  sphere–wall contacts
 //   agglomerates   bodies of two or more spheres: count, spheres in them, the largest
+//
+// The run adds what it alone knows: the gas and bed statistics, the log-binned distributions of
+// PHYSICS.md §7 and the vertical profiles, exactly as it writes them to results.h5, so that the
+// stream carries the same frame as the file.
 
 #include <cstdint>
 #include <optional>
@@ -15,8 +19,17 @@
 #include "hotbed/particles/particle_store.h"
 #include "hotbed/stats/bed_stats.h"
 #include "hotbed/stats/defluidization.h"
+#include "hotbed/stats/histogram.h"
 
 namespace hotbed::stats {
+
+/// Profiles over the rows of the gas grid (PHYSICS.md §7, the paper's Fig. 2).
+struct VerticalProfiles {
+  std::vector<double> z;                     ///< cell centres above the distributor [m]
+  std::vector<double> voidage;               ///< [-]
+  std::vector<double> gas_temperature;       ///< [K]
+  std::vector<double> particle_temperature;  ///< [K]; NaN for a row without spheres
+};
 
 struct FrameStats {
   double time = 0.0;  ///< [s]
@@ -41,6 +54,16 @@ struct FrameStats {
   /// With solid bridges: touching contacts with a bridge, and pairs sintered so far.
   std::optional<std::int64_t> bridges;
   std::int64_t sintered_pairs = 0;
+  /// Agglomerates (bodies of two or more spheres) by mass, log bins [kg].
+  Histogram agglomerate_mass;
+  /// Durations of the contacts that ended since the previous frame, log bins [s].
+  Histogram contact_time;
+  /// With solid bridges, log bins [N]: f_coh of the contacts with a bridge now, and f_rep,max of
+  /// the contacts judged since the previous frame.
+  std::optional<Histogram> cohesion_force;
+  std::optional<Histogram> repulsion_force;
+  /// In a case with gas.
+  std::optional<VerticalProfiles> profiles;
 };
 
 /// Bin edges [spheres] of the agglomerate-size histogram with `bins` bins: 1, 2, …, bins, ∞.
