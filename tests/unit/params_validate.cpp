@@ -247,5 +247,17 @@ TEST(ParamsValidate, PartsThatCanDoNothingAreWarned) {
   EXPECT_TRUE(find(validate(fine).warnings, "gas.cells_x"));
 }
 
+// Contact conduction is not implemented: a case that asks for it is refused, not run without it.
+TEST(ParamsValidate, ContactConductionIsRefused) {
+  CaseParams p = paper();
+  p.energy.contact_conduction = true;
+  const ValidationReport r = validate(p);
+  const FieldError* e = find(r.errors, "energy.contact_conduction");
+  ASSERT_NE(e, nullptr) << dump(r);
+  EXPECT_NE(e->message.find("not implemented"), std::string::npos) << e->message;
+  EXPECT_NE(e->message.find("got true"), std::string::npos) << e->message;
+  EXPECT_TRUE(validate(paper()).errors.empty()) << dump(validate(paper()));
+}
+
 }  // namespace
 }  // namespace hotbed::params

@@ -399,7 +399,13 @@ class Validator {
       check_cells("gas.cells_x", p_.gas.cells_x, p_.geometry.width, "wide");
       check_cells("gas.cells_z", p_.gas.cells_z, p_.geometry.height, "high");
     }
-    if (p_.energy.enabled && !p_.gas.enabled && !p_.energy.contact_conduction) {
+    // Refused rather than ignored: a case that asks for it would silently run without it.
+    if (p_.energy.contact_conduction) {
+      check_.fail("energy.contact_conduction",
+                  "is not implemented (PHYSICS.md §4: about 1e-6 W/K per contact against 5e-4 "
+                  "W/K convective); leave it out or set it false, got true");
+    }
+    if (p_.energy.enabled && !p_.gas.enabled) {
       warn("energy.enabled",
            "has no effect while gas.enabled is false: the particles exchange "
            "heat only with the gas");
