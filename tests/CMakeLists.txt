@@ -58,12 +58,17 @@ add_test(NAME slow.umf_curve
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/umf_curve)
 set_tests_properties(slow.umf_curve PROPERTIES LABELS slow TIMEOUT 3600)
 
-# The agglomeration trend with the inlet temperature on the reduced bed, four seeds (about
-# 20 minutes on two cores): docs/validation.md §13.
-add_test(NAME slow.temperature_trend
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/temperature_trend.py
-                 $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/temperature_trend)
-set_tests_properties(slow.temperature_trend PROPERTIES LABELS slow TIMEOUT 3600)
+# The agglomeration trend with the inlet temperature on the reduced bed, four seeds, the first
+# through hotbed-server and its stream (about 45 minutes on two cores): docs/validation.md §13.
+if(TARGET hotbed_python_stubs)
+  add_test(NAME slow.temperature_trend
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/temperature_trend.py
+                   $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/temperature_trend
+                   --server $<TARGET_FILE:hotbed-server>)
+  set_tests_properties(slow.temperature_trend PROPERTIES
+    LABELS slow TIMEOUT 5400
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${HOTBED_PYTHON_DIR}")
+endif()
 
 # The settling bed uses both cores for a minute; beside other tests its OpenMP barriers wait
 # for a descheduled thread at every step, so it runs alone.
