@@ -245,14 +245,13 @@ void Runner::add_distributions(stats::FrameStats& f, const std::vector<double>& 
     h.counts = stats::log_histogram(values, h.edges);
     return h;
   };
-  f.contact_time = binned(state_.ended_contact_times, stats::kContactTimeLow,
-                                 stats::kContactTimeHigh, bins);
-  f.agglomerate_mass = binned(state_.bodies.mass, stats::kAgglomerateMassLow,
-                                     stats::kAgglomerateMassHigh, bins);
+  f.contact_time =
+      binned(state_.ended_contact_times, stats::kContactTimeLow, stats::kContactTimeHigh, bins);
+  f.agglomerate_mass =
+      binned(state_.bodies.mass, stats::kAgglomerateMassLow, stats::kAgglomerateMassHigh, bins);
   if (p_.bridges.enabled) {
     f.cohesion_force = binned(cohesion, stats::kForceLow, stats::kForceHigh, bins);
-    f.repulsion_force =
-        binned(state_.judged_repulsion, stats::kForceLow, stats::kForceHigh, bins);
+    f.repulsion_force = binned(state_.judged_repulsion, stats::kForceLow, stats::kForceHigh, bins);
   }
   state_.ended_contact_times.clear();
   state_.judged_cohesion.clear();
@@ -276,9 +275,9 @@ Status Runner::write_frame(const stats::FrameStats& f) {
     return s;
   if (f.profiles) {
     const stats::VerticalProfiles& v = *f.profiles;
-    for (const auto& [name, values] : {std::pair{"voidage", &v.voidage},
-                                       std::pair{"gas_temperature", &v.gas_temperature},
-                                       std::pair{"particle_temperature", &v.particle_temperature}})
+    for (const auto& [name, values] :
+         {std::pair{"voidage", &v.voidage}, std::pair{"gas_temperature", &v.gas_temperature},
+          std::pair{"particle_temperature", &v.particle_temperature}})
       if (Status s = results_->append_profile(name, v.z, *values); !s.ok()) return s;
   }
   const stats::Histogram sizes{stats::agglomerate_size_edges(p_.output.agglomerate_size_bins),
