@@ -51,8 +51,7 @@ v1::JobProgress progress_message(const sim::Progress& progress, double earlier_w
   return m;
 }
 
-v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<double>& size_edges,
-                         const v1::JobProgress& progress) {
+v1::JobEvent frame_event(const stats::FrameStats& frame, const v1::JobProgress& progress) {
   v1::JobEvent event;
   stamp_now(event);
   v1::StatsFrame* f = event.mutable_stats_frame();
@@ -79,8 +78,7 @@ v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<doubl
     f->set_bed_height_m(frame.bed->bed_height);
     f->set_bubble_fraction(frame.bed->bubble_fraction);
   }
-  copy_histogram(stats::Histogram{size_edges, frame.agglomerate_size_counts},
-                 f->mutable_agglomerate_size());
+  copy_histogram(frame.agglomerate_size, f->mutable_agglomerate_size());
   if (!frame.agglomerate_mass.edges.empty())
     copy_histogram(frame.agglomerate_mass, f->mutable_agglomerate_mass());
   if (!frame.contact_time.edges.empty())

@@ -30,11 +30,9 @@ v1::JobProgress progress_message(const sim::Progress& progress, double earlier_w
 
 /// One stats frame as a JobEvent: the fields FrameStats knows (the gas fields and profiles when
 /// the case has gas, ΔP from when the gas flows; the bridge count and force histograms when it
-/// has bridges), the agglomerate-size histogram with `size_edges`
-/// (stats::agglomerate_size_edges), the mass and contact-time histograms, the progress. The time
-/// stamp is now.
-v1::JobEvent frame_event(const stats::FrameStats& frame, const std::vector<double>& size_edges,
-                         const v1::JobProgress& progress);
+/// has bridges), the size, mass and contact-time histograms, the progress. The time stamp is
+/// now.
+v1::JobEvent frame_event(const stats::FrameStats& frame, const v1::JobProgress& progress);
 
 /// A state change as a JobEvent (`from` nullopt for a job's first event); time stamp now.
 v1::JobEvent state_event(std::optional<JobState> from, JobState to, const std::string& message);

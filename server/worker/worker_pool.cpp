@@ -165,17 +165,15 @@ EarlierRuns scan_events(JobStore& store, const std::string& id) {
 // `skip_through_step` were stored by an earlier run of the job and are not stored again.
 class JobObserver : public sim::Observer {
  public:
-  JobObserver(JobChannel& channel, std::vector<double> size_edges, EarlierRuns earlier)
-      : channel_(channel), size_edges_(std::move(size_edges)), earlier_(earlier) {}
+  JobObserver(JobChannel& channel, EarlierRuns earlier) : channel_(channel), earlier_(earlier) {}
 
   void on_frame(const stats::FrameStats& frame, const sim::Progress& progress) override {
     last_ = progress;
     has_progress_ = true;
     flushed_ = false;
     if (frame.step > earlier_.last_frame_step)
-      channel_.emit(
-          kFrameEventKind,
-          frame_event(frame, size_edges_, progress_message(progress, earlier_.wall_seconds)));
+      channel_.emit(kFrameEventKind,
+                    frame_event(frame, progress_message(progress, earlier_.wall_seconds)));
     const auto now = std::chrono::steady_clock::now();
     if (!progress_written_ || now - last_write_ >= kProgressEvery) write_progress(now);
   }
@@ -207,7 +205,6 @@ class JobObserver : public sim::Observer {
   }
 
   JobChannel& channel_;
-  std::vector<double> size_edges_;
   EarlierRuns earlier_;
   sim::Progress last_;
   bool has_progress_ = false;
@@ -396,8 +393,7 @@ void WorkerPool::run_job(const JobRecord& job) {
     cancels_.request_stop(id);
 
   const EarlierRuns earlier = resumed ? scan_events(store_, id) : EarlierRuns{};
-  JobObserver observer(channel, stats::agglomerate_size_edges(params->output.agglomerate_size_bins),
-                       earlier);
+  JobObserver observer(channel, earlier);
   sim::RunOptions run_options;
   run_options.output_dir = *dir;
   run_options.threads = threads_per_job_;

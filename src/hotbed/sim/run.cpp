@@ -280,10 +280,8 @@ Status Runner::write_frame(const stats::FrameStats& f) {
           std::pair{"particle_temperature", &v.particle_temperature}})
       if (Status s = results_->append_profile(name, v.z, *values); !s.ok()) return s;
   }
-  const stats::Histogram sizes{stats::agglomerate_size_edges(p_.output.agglomerate_size_bins),
-                               f.agglomerate_size_counts};
   std::vector<std::pair<const char*, const stats::Histogram*>> distributions = {
-      {"agglomerate_size", &sizes},
+      {"agglomerate_size", &f.agglomerate_size},
       {"contact_time", &f.contact_time},
       {"agglomerate_mass", &f.agglomerate_mass}};
   if (f.cohesion_force) distributions.emplace_back("cohesion_force", &*f.cohesion_force);

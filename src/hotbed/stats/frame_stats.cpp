@@ -41,12 +41,14 @@ FrameStats compute_frame_stats(const particles::ParticleStore& p, const contact:
       ++free_spheres;
   }
   const int bins = std::max(size_bins, 1);
-  f.agglomerate_size_counts.assign(bins, 0);
-  f.agglomerate_size_counts[0] = free_spheres;
+  f.agglomerate_size.edges = agglomerate_size_edges(bins);
+  std::vector<std::int64_t>& sizes = f.agglomerate_size.counts;
+  sizes.assign(bins, 0);
+  sizes[0] = free_spheres;
   f.largest_agglomerate = n ? 1 : 0;
   for (std::int64_t m : members) {
     if (m == 0) continue;
-    f.agglomerate_size_counts[std::min<std::int64_t>(m, bins) - 1] += 1;
+    sizes[std::min<std::int64_t>(m, bins) - 1] += 1;
     if (m < 2) continue;
     ++f.agglomerate_count;
     f.particles_in_agglomerates += m;

@@ -40,10 +40,12 @@ struct FrameStats {
   double kinetic_energy = 0.0;  ///< [J]
   std::int64_t agglomerate_count = 0;
   std::int64_t particles_in_agglomerates = 0;
-  std::int64_t largest_agglomerate = 0;               ///< spheres in the largest body (1 if none)
-  double mean_particle_temperature = 0.0;             ///< [K]
-  double max_particle_temperature = 0.0;              ///< [K]
-  std::vector<std::int64_t> agglomerate_size_counts;  ///< bins 1, 2, …, N−1, ≥ N spheres
+  std::int64_t largest_agglomerate = 0;    ///< spheres in the largest body (1 if none)
+  double mean_particle_temperature = 0.0;  ///< [K]
+  double max_particle_temperature = 0.0;   ///< [K]
+  /// Bodies by spheres per body, edges agglomerate_size_edges(N): bins 1, 2, …, N−1 and ≥ N
+  /// spheres; free spheres count in the bin of 1.
+  Histogram agglomerate_size;
   /// Fluidization statistics, in a case with gas; pressure_drop and its ratio are NaN while
   /// the gas is still off (settling).
   std::optional<BedStats> bed;
