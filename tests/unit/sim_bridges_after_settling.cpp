@@ -14,8 +14,11 @@
 using namespace hotbed;
 namespace fs = std::filesystem;
 
-TEST(BridgesAfterSettling, NoNeckGrowsWhileTheBedSettles) {
-  constexpr double kSettle = 0.06;
+namespace {
+
+// 120 spheres at 130 °C, settled for `settle` [s] without gas or heat, then run for 0.01 s with
+// bridges on; a frame every `stats_interval` [s].
+params::CaseParams hot_settling_bed(double settle, double stats_interval) {
   params::CaseParams p;
   p.gas.enabled = p.energy.enabled = false;
   p.bridges.enabled = true;
@@ -24,11 +27,19 @@ TEST(BridgesAfterSettling, NoNeckGrowsWhileTheBedSettles) {
   p.insertion.species = {{60, 1.0e-3, 0, 403.15}, {60, 0.8e-3, 0, 403.15}};
   p.numerics.dem_time_step = 2e-6;
   p.settling.enabled = true;
-  p.settling.duration = kSettle;
+  p.settling.duration = settle;
   p.numerics.duration = 0.01;
-  p.output.stats_interval = 0.005;
+  p.output.stats_interval = stats_interval;
   p.output.snapshot_interval = 0.0;
   p.output.checkpoint_interval = 0.0;
+  return p;
+}
+
+}  // namespace
+
+TEST(BridgesAfterSettling, NoNeckGrowsWhileTheBedSettles) {
+  constexpr double kSettle = 0.06;
+  const params::CaseParams p = hot_settling_bed(kSettle, 0.005);
   const fs::path dir = fs::temp_directory_path() / "hotbed_bridges_after_settling";
   auto run = test_support::run_in_fresh_dir(p, dir);
   ASSERT_TRUE(run.ok()) << run.error().to_string();
@@ -50,19 +61,8 @@ TEST(BridgesAfterSettling, NoNeckGrowsWhileTheBedSettles) {
 
 TEST(BridgesAfterSettling, StartDelayHoldsThemBackAfterGasOn) {
   constexpr double kSettle = 0.06, kDelay = 0.005;
-  params::CaseParams p;
-  p.gas.enabled = p.energy.enabled = false;
-  p.bridges.enabled = true;
+  params::CaseParams p = hot_settling_bed(kSettle, 0.001);
   p.bridges.start_delay = kDelay;
-  p.geometry.width = 0.01;
-  p.geometry.height = 0.03;
-  p.insertion.species = {{60, 1.0e-3, 0, 403.15}, {60, 0.8e-3, 0, 403.15}};
-  p.numerics.dem_time_step = 2e-6;
-  p.settling.duration = kSettle;
-  p.numerics.duration = 0.01;
-  p.output.stats_interval = 0.001;
-  p.output.snapshot_interval = 0.0;
-  p.output.checkpoint_interval = 0.0;
   const fs::path dir = fs::temp_directory_path() / "hotbed_bridges_start_delay";
   auto run = test_support::run_in_fresh_dir(p, dir);
   ASSERT_TRUE(run.ok()) << run.error().to_string();
