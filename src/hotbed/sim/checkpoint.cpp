@@ -153,7 +153,6 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.write("/walls/touching", std::span<const std::uint8_t>(state.wall_touching)),
           f.write("/pending/ended_contact_times",
                   std::span<const double>(state.ended_contact_times)),
-          f.write("/pending/judged_cohesion", std::span<const double>(state.judged_cohesion)),
           f.write("/pending/judged_repulsion", std::span<const double>(state.judged_repulsion)),
           write_gas(f, state)})
       if (!s.ok()) return s;
@@ -244,7 +243,6 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
   if (Status s = state.bodies.check(state.particles); !s.ok()) return s.error();
   if (Status s = read_gas(f, state); !s.ok()) return s.error();
   for (auto [name, target] : {std::pair{"/pending/ended_contact_times", &state.ended_contact_times},
-                              std::pair{"/pending/judged_cohesion", &state.judged_cohesion},
                               std::pair{"/pending/judged_repulsion", &state.judged_repulsion}}) {
     auto values = f.read<double>(name);
     if (!values.ok()) return values.error();

@@ -10,7 +10,7 @@
 //   /neighbors/ offsets, neighbors, positions_at_build (the Verlet list as built)
 //   /pairs/     PairHistory fields, aligned with /neighbors/neighbors
 //   /walls/     shear (n·5 × 3), touching
-//   /pending/   ended_contact_times, judged_cohesion, judged_repulsion: what the next stats
+//   /pending/   ended_contact_times, judged_repulsion: what the next stats
 //               frame's distributions will count (since the last frame)
 //   /gas/       with gas: u, w, pressure, voidage, voidage_old, temperature (attrs nx, nz)
 // The file is written beside its final name and renamed, so a crash mid-write leaves the

@@ -90,10 +90,7 @@ Status DemStepper::finish_bridges(SimulationState& s) {
   bool merged = false;
   for (std::size_t r = 0; r < ranges_.size(); ++r) {
     s.ended_contact_times.insert(s.ended_contact_times.end(), ended_[r].begin(), ended_[r].end());
-    for (const bridges::Judgement& j : judged_[r]) {
-      s.judged_cohesion.push_back(j.f_coh);
-      s.judged_repulsion.push_back(j.f_rep_max);
-    }
+    for (const bridges::Judgement& j : judged_[r]) s.judged_repulsion.push_back(j.f_rep_max);
     for (const SinterEvent& e : sinters_[r]) {
       if (p.body[e.i] >= 0 && p.body[e.i] == p.body[e.j]) continue;  // joined earlier this step
       auto m = bodies::merge(s.bodies, p, e.i, e.j);

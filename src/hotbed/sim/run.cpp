@@ -254,7 +254,6 @@ void Runner::add_distributions(stats::FrameStats& f, const std::vector<double>& 
     f.repulsion_force = binned(state_.judged_repulsion, stats::kForceLow, stats::kForceHigh, bins);
   }
   state_.ended_contact_times.clear();
-  state_.judged_cohesion.clear();
   state_.judged_repulsion.clear();
 }
 

@@ -31,8 +31,8 @@ struct SimulationState {
   std::int64_t sintered_pairs = 0;          ///< pairs whose bridge merged their bodies so far
   bool alarm_armed = true;  ///< the next rise of the defluidization index raises an alarm
   /// Since the last stats frame: durations of the sphere–sphere contacts that ended [s], and
-  /// f_coh and f_rep,max = kn δmax of the bridged contacts judged [N].
-  std::vector<double> ended_contact_times, judged_cohesion, judged_repulsion;
+  /// f_rep,max = kn δmax of the bridged contacts judged [N].
+  std::vector<double> ended_contact_times, judged_repulsion;
   gas::GasField gas;  ///< no cells without gas; solved once settling has ended
   /// With energy: the gas energy ledger since gas-on, and the enthalpies at gas-on [J].
   energy::EnergyLedger energy_ledger;
