@@ -22,6 +22,9 @@ if(HOTBED_OPENMP)
   target_link_libraries(hotbed_base INTERFACE OpenMP::OpenMP_CXX)
 endif()
 
+# The contact law's sub-model headers (contact/*.h but pair_history) are header-only and read only
+# core and the plain structs of params/case_params.h, so params::validate asks them for the
+# collision time without a link dependency on hotbed_contact.
 hotbed_module(core DEPS hotbed_base)
 hotbed_module(params DEPS hotbed_core)
 hotbed_module(particles DEPS hotbed_params)

@@ -66,12 +66,11 @@ inline void bridge_in_contact(BridgeState& s, double delta, double dt, double t_
   s.neck_squared = grow_neck(s.neck_squared, t_hot, dt, r, m, cap_x);
 }
 
-/// Judgement when the overlap has returned to zero (kn [N/m]): kSinter if π x² σ > kn δmax
-/// (state kept, f_rep_max recorded), else kBroken and the state is reset to BridgeState{}.
-/// Never returns kNone.
-inline Judgement bridge_at_separation(BridgeState& s, double kn, const BridgeMaterial& m) {
-  Judgement j{BridgeOutcome::kBroken, bridge_cohesion(s, m), repulsion_limit(kn, s.delta_max),
-              s.contact_time};
+/// Judgement when the overlap has returned to zero against the contact law's largest repulsion
+/// f_rep_max [N] (kn δmax for the linear spring): as bridge_at_separation().
+inline Judgement bridge_judged_at_separation(BridgeState& s, double f_rep_max,
+                                             const BridgeMaterial& m) {
+  Judgement j{BridgeOutcome::kBroken, bridge_cohesion(s, m), f_rep_max, s.contact_time};
   if (sinters(j.f_coh, j.f_rep_max)) {
     j.outcome = BridgeOutcome::kSinter;
     s.f_rep_max = j.f_rep_max;
@@ -81,15 +80,28 @@ inline Judgement bridge_at_separation(BridgeState& s, double kn, const BridgeMat
   return j;
 }
 
+/// Judgement when the overlap has returned to zero (kn [N/m]): kSinter if π x² σ > kn δmax
+/// (state kept, f_rep_max recorded), else kBroken and the state is reset to BridgeState{}.
+/// Never returns kNone.
+inline Judgement bridge_at_separation(BridgeState& s, double kn, const BridgeMaterial& m) {
+  return bridge_judged_at_separation(s, repulsion_limit(kn, s.delta_max), m);
+}
+
+/// As bridge_continuous_check() against the contact law's largest repulsion f_rep_max [N].
+inline Judgement bridge_continuous_judgement(BridgeState& s, double delta, double f_rep_max,
+                                             const BridgeMaterial& m) {
+  s.f_rep_max = f_rep_max;
+  Judgement j{BridgeOutcome::kNone, bridge_cohesion(s, m), s.f_rep_max, s.contact_time};
+  if (delta < s.delta_max && sinters(j.f_coh, j.f_rep_max)) j.outcome = BridgeOutcome::kSinter;
+  return j;
+}
+
 /// Judgement during contact for `judge: continuous`; call after bridge_in_contact() of the same
 /// step with its overlap delta [m]. kSinter when the pair is unloading (δ < δmax) and
 /// π x² σ > kn δmax, else kNone; records f_rep_max = kn δmax and changes nothing else.
 inline Judgement bridge_continuous_check(BridgeState& s, double delta, double kn,
                                          const BridgeMaterial& m) {
-  s.f_rep_max = repulsion_limit(kn, s.delta_max);
-  Judgement j{BridgeOutcome::kNone, bridge_cohesion(s, m), s.f_rep_max, s.contact_time};
-  if (delta < s.delta_max && sinters(j.f_coh, j.f_rep_max)) j.outcome = BridgeOutcome::kSinter;
-  return j;
+  return bridge_continuous_judgement(s, delta, repulsion_limit(kn, s.delta_max), m);
 }
 
 /// Contact time [s] at constant temperature [K] after which f_coh = kn δmax:

@@ -96,6 +96,10 @@ class Converter {
       HOTBED_TAKE(out.softening_temperature, m, softening_temperature_k);
       HOTBED_TAKE(out.viscosity_prefactor, m, viscosity_prefactor_pa_s);
       HOTBED_TAKE(out.activation_energy, m, activation_energy_j_per_mol);
+      HOTBED_TAKE(out.youngs_modulus, m, youngs_modulus_pa);
+      HOTBED_TAKE(out.poisson_ratio, m, poisson_ratio);
+      check_.positive(f + "youngs_modulus_pa", out.youngs_modulus);
+      check_.in_interval(f + "poisson_ratio", out.poisson_ratio, -1.0, 0.5, true, true);
       check_.positive(f + "density_kg_per_m3", out.density);
       check_.positive(f + "heat_capacity_j_per_kg_k", out.heat_capacity);
       check_.non_negative(f + "tensile_strength_pa", out.tensile_strength);
@@ -243,6 +247,20 @@ class Converter {
     check_.positive("contact.tangential_stiffness_ratio", out.tangential_stiffness_ratio);
     check_.non_negative("contact.tangential_damping_ratio", out.tangential_damping_ratio);
     if (c.has_wall_friction()) check_.non_negative("contact.wall_friction", out.wall_friction);
+    HOTBED_TAKE(out.normal_model, c, normal_model);
+    HOTBED_TAKE(out.damping_model, c, damping_model);
+    HOTBED_TAKE(out.tangential_model, c, tangential_model);
+    HOTBED_TAKE(out.expected_impact_speed, c, expected_impact_speed_m_per_s);
+    check_.positive("contact.expected_impact_speed_m_per_s", out.expected_impact_speed);
+    if (c.has_wall_youngs_modulus_pa()) {
+      out.wall_youngs_modulus = c.wall_youngs_modulus_pa();
+      check_.positive("contact.wall_youngs_modulus_pa", *out.wall_youngs_modulus);
+    }
+    if (c.has_wall_poisson_ratio()) {
+      out.wall_poisson_ratio = c.wall_poisson_ratio();
+      check_.in_interval("contact.wall_poisson_ratio", *out.wall_poisson_ratio, -1.0, 0.5, true,
+                         true);
+    }
   }
 
   void gravity(const v1::Gravity& g, params::GravityParams& out) {
@@ -435,6 +453,8 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
     o->set_softening_temperature_k(m.softening_temperature);
     o->set_viscosity_prefactor_pa_s(m.viscosity_prefactor);
     o->set_activation_energy_j_per_mol(m.activation_energy);
+    o->set_youngs_modulus_pa(m.youngs_modulus);
+    o->set_poisson_ratio(m.poisson_ratio);
   }
 
   const params::InsertionParams& in = p.insertion;
@@ -496,6 +516,12 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
   c->set_tangential_stiffness_ratio(p.contact.tangential_stiffness_ratio);
   c->set_tangential_damping_ratio(p.contact.tangential_damping_ratio);
   c->set_wall_friction(p.contact.wall_friction);
+  c->set_normal_model(p.contact.normal_model);
+  c->set_damping_model(p.contact.damping_model);
+  c->set_tangential_model(p.contact.tangential_model);
+  c->set_expected_impact_speed_m_per_s(p.contact.expected_impact_speed);
+  if (p.contact.wall_youngs_modulus) c->set_wall_youngs_modulus_pa(*p.contact.wall_youngs_modulus);
+  if (p.contact.wall_poisson_ratio) c->set_wall_poisson_ratio(*p.contact.wall_poisson_ratio);
 
   s.mutable_gravity()->set_enabled(p.gravity.enabled);
   set_vector3(s.mutable_gravity()->mutable_acceleration_m_per_s2(), p.gravity.acceleration);

@@ -11,7 +11,10 @@
 // ω0 = √(kn/m*). Valid for kn, e ∈ (0, 1]; no cohesion (bridges add it elsewhere).
 
 #include <cmath>
+#include <string_view>
 
+#include "hotbed/contact/collision_numbers.h"
+#include "hotbed/contact/pair_coefficients.h"
 #include "hotbed/core/constants.h"
 
 namespace hotbed::contact {
@@ -42,5 +45,34 @@ inline double collision_time(double kn, double restitution, double m_eff) {
 inline double normal_force(double kn, double eta_n, double overlap, double v_n) {
   return kn * overlap + eta_n * v_n;
 }
+
+/// The normal sub-model of the linear law (registry keyword "linear"): spring force kn δ with the
+/// constant stiffness kn, for any damping and tangential sub-model.
+struct LinearSpring {
+  static constexpr std::string_view kName = "linear";
+
+  /// Elastic repulsion [N] and stiffness [N/m] at overlap δ [m] (r_eff unused).
+  [[gnu::always_inline]] static NormalSpring spring(const PairCoefficients& c, double overlap,
+                                                    double /*r_eff*/) {
+    return {c.kn * overlap, c.kn};
+  }
+  /// Elastic repulsion [N] at overlap δ [m]: f_rep,max = kn δmax for the bridges.
+  static double force_at(const PairCoefficients& c, double overlap, double /*r_eff*/) {
+    return c.kn * overlap;
+  }
+  /// The overlap [m] the contact's load alone makes when a pull f_pull [N] (the bridge's)
+  /// adds to it: δ − f_pull/kn, never negative.
+  static double elastic_overlap(const PairCoefficients& c, double overlap, double f_pull,
+                                double /*r_eff*/) {
+    const double pulled_in = f_pull / c.kn;
+    return overlap > pulled_in ? overlap - pulled_in : 0.0;
+  }
+  /// Contact duration with the damping of restitution e, and the stability limit 2/ω0.
+  static CollisionNumbers collision(const PairCoefficients& c, const CollisionInput& in) {
+    const double omega0 = std::sqrt(c.kn / in.m_eff);
+    const double zeta = damping_ratio(c.restitution);
+    return {kPi / (omega0 * std::sqrt(1.0 - zeta * zeta)), 2.0 / omega0, "2/ω0"};
+  }
+};
 
 }  // namespace hotbed::contact

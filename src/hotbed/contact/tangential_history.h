@@ -10,9 +10,17 @@
 //   δt/|δt|,
 //      δt rescaled to μ f_n,spring / kt, and no tangential damping.
 // Defaults kt = (2/7) kn, η_t = ½ η_n. The history is erased when the contact opens.
+//
+// Step 1 is shared by every tangential sub-model (tangent_rotation.h); steps 2–4 are the
+// sub-model "linear_history" below, written once over the vector type so that sphere pairs
+// (Vec3) and axis-aligned walls (the two tangential components) use the same code.
 
 #include <cmath>
+#include <string_view>
 
+#include "hotbed/contact/collision_numbers.h"
+#include "hotbed/contact/pair_coefficients.h"
+#include "hotbed/contact/tangent_rotation.h"
 #include "hotbed/core/vec3.h"
 
 namespace hotbed::contact {
@@ -23,36 +31,48 @@ struct TangentialCoefficients {
   double mu;     ///< sliding friction [-]
 };
 
+/// shear/|shear| given |shear|² (> 0). Sphere pairs divide; the wall kernel multiplies by the
+/// reciprocal, as each always has, so that both keep their results to the last bit.
+template <typename V>
+[[gnu::always_inline]] inline V unit(const V& shear, double shear2) {
+  if constexpr (V::RowsAtCompileTime == 3) {
+    return shear / std::sqrt(shear2);
+  } else {
+    return shear * (1.0 / std::sqrt(shear2));
+  }
+}
+
+/// The tangential sub-model "linear_history": the stored history is the displacement δt [m].
+struct LinearHistory {
+  static constexpr std::string_view kName = "linear_history";
+  static constexpr bool kNeedsLinearSpring = true;  ///< kt is a fraction of kn
+
+  [[gnu::always_inline]] static double stiffness(const PairCoefficients& c, double /*overlap*/,
+                                                 double /*r_eff*/) {
+    return c.kt;
+  }
+  /// Steps 2–4: updates the displacement `shear` (already in the tangent plane) and returns the
+  /// tangential force on i [N]; kt [N/m], eta_t [kg/s], limit = μ f_n,spring [N].
+  template <typename V>
+  [[gnu::always_inline]] static V force(double kt, double eta_t, double limit, const V& v_t,
+                                        double dt, V& shear) {
+    shear += v_t * dt;
+    // Compared squared: the square root is only needed when the contact slides.
+    const double shear2 = shear.squaredNorm();
+    if (kt * kt * shear2 > limit * limit) {
+      const V direction = unit(shear, shear2);
+      shear = direction * (limit / kt);
+      return -limit * direction;
+    }
+    return -kt * shear - eta_t * v_t;
+  }
+};
+
 /// Updates the stored displacement `shear` in place and returns the tangential force on i [N].
 inline Vec3 tangential_force(const TangentialCoefficients& c, const Vec3& n, const Vec3& v_t,
                              double f_n_spring, double dt, Vec3& shear) {
-  // 1. Project onto the tangent plane and restore the length lost by the projection:
-  //    factor √(l²/p²) = (1 − x)^(−½), x = (δt·n)²/l². The normal turns little in one step, so
-  //    x is tiny and the series 1 + x/2 + 3x²/8 is exact to round-off below x = 1e-5.
-  const double length2 = shear.squaredNorm();
-  if (length2 > 0.0) {
-    const double along_n = shear.dot(n);
-    shear -= along_n * n;
-    const double x = along_n * along_n / length2;
-    if (x < 1e-5) {
-      shear *= 1.0 + x * (0.5 + 0.375 * x);
-    } else {
-      const double projected2 = shear.squaredNorm();
-      if (projected2 > 0.0) shear *= std::sqrt(length2 / projected2);
-    }
-  }
-  // 2. Accumulate the tangential displacement of the contact point.
-  shear += v_t * dt;
-  // 3.–4. Spring-dashpot trial force, limited by Coulomb friction on the spring force.
-  // Compared squared: the square root is only needed when the contact slides.
-  const double shear2 = shear.squaredNorm();
-  const double limit = c.mu * f_n_spring;
-  if (c.kt * c.kt * shear2 > limit * limit) {
-    const Vec3 direction = shear / std::sqrt(shear2);
-    shear = direction * (limit / c.kt);
-    return -limit * direction;
-  }
-  return -c.kt * shear - c.eta_t * v_t;
+  rotate_into_tangent_plane(n, shear);
+  return LinearHistory::force(c.kt, c.eta_t, c.mu * f_n_spring, v_t, dt, shear);
 }
 
 }  // namespace hotbed::contact

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct MaterialParams {
   double softening_temperature = 368.15;  ///< T_soft [K]; bridges grow only above it
   double viscosity_prefactor = 9.18e-17;  ///< μ0 [Pa s] in μ_p = μ0 exp(Es/(R T))
   double activation_energy = 162.4e3;     ///< Es [J/mol]
+  // Elastic constants, read by the Hertz normal and Mindlin tangential sub-models only
+  // (PHYSICS.md §2a); polyethylene (LDPE) values.
+  double youngs_modulus = 2.0e8;  ///< E [Pa]
+  double poisson_ratio = 0.4;     ///< ν [-]
 };
 
 /// One species of the random insertion: `count` spheres of one diameter and material.
@@ -75,14 +80,23 @@ struct GeometryParams {
   WallsParams walls;
 };
 
-/// Soft-sphere contact law (PHYSICS.md §2).
+/// Soft-sphere contact law (PHYSICS.md §2, §2a): three sub-models by registry keyword
+/// (contact/law_registry.h) and their coefficients.
 struct ContactParams {
-  double normal_stiffness = 800.0;                ///< kn [N/m]
-  double restitution = 0.9;                       ///< e, (0, 1]
-  double friction = 0.3;                          ///< μ sliding friction [-]
-  double tangential_stiffness_ratio = 2.0 / 7.0;  ///< kt / kn
-  double tangential_damping_ratio = 0.5;          ///< η_t / η_n
-  double wall_friction = 0.3;                     ///< μ for sphere–wall contacts
+  std::string normal_model = "linear";              ///< "linear" | "hertz"
+  std::string damping_model = "linear";             ///< "linear" | "tsuji"
+  std::string tangential_model = "linear_history";  ///< "linear_history" | "mindlin"
+  double normal_stiffness = 800.0;                  ///< kn [N/m]
+  double restitution = 0.9;                         ///< e, (0, 1]
+  double friction = 0.3;                            ///< μ sliding friction [-]
+  double tangential_stiffness_ratio = 2.0 / 7.0;    ///< kt / kn
+  double tangential_damping_ratio = 0.5;            ///< η_t / η_n
+  double wall_friction = 0.3;                       ///< μ for sphere–wall contacts
+  /// Walls' elastic constants for Hertz–Mindlin [Pa], [-]; absent: each sphere's own material.
+  std::optional<double> wall_youngs_modulus;
+  std::optional<double> wall_poisson_ratio;
+  /// Largest normal impact speed expected [m/s]: the Hertz contact time shrinks with it.
+  double expected_impact_speed = 1.0;
 };
 
 struct GravityParams {

@@ -7,6 +7,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "hotbed/contact/contact_law_builder.h"
+#include "hotbed/contact/law_registry.h"
 #include "hotbed/core/constants.h"
 #include "hotbed/params/field_checks.h"
 
@@ -278,9 +280,14 @@ class Validator {
     return w.x_low || w.x_high || w.y_low || w.y_high || w.bottom;
   }
 
-  // PHYSICS.md §2: warn when a collision spans fewer than 20 steps, refuse above 2/ω0.
+  // PHYSICS.md §2, §2a: the contact law's sub-models must exist and fit together; warn when
+  // the shortest collision spans fewer than 20 steps, refuse above the law's stability limit.
   void check_time_step() {
     const std::string field = "numerics.dem_time_step_s";
+    contact::LawChoice law;
+    const std::vector<FieldError> law_errors = contact::choose_law(p_.contact, law);
+    for (const FieldError& e : law_errors) check_.fail(e.field, e.message);
+    if (!law_errors.empty()) return;
     const double dt = p_.numerics.dem_time_step;
     const double kn = p_.contact.normal_stiffness;
     const double e = p_.contact.restitution;
@@ -291,47 +298,77 @@ class Validator {
       return;
     }
     if (!(dt > 0.0) || !std::isfinite(dt) || !(kn > 0.0) || !std::isfinite(kn) || !(e > 0.0) ||
-        !(e <= 1.0)) {
+        !(e <= 1.0) || !materials_usable()) {
       return;
     }
     std::vector<const SphereGroup*> by_mass;
     for (const SphereGroup& g : spheres_) {
-      if (g.mass > 0.0 && std::isfinite(g.mass)) by_mass.push_back(&g);
+      if (g.mass > 0.0 && std::isfinite(g.mass) && g.material >= 0 &&
+          g.material < static_cast<int>(p_.materials.size()))
+        by_mass.push_back(&g);
     }
     if (by_mass.empty()) return;
     std::sort(by_mass.begin(), by_mass.end(),
               [](const SphereGroup* a, const SphereGroup* b) { return a->mass < b->mass; });
     const SphereGroup& lightest = *by_mass[0];
-    double m_eff = 0.0;
+    const contact::CoefficientTable table = contact::make_coefficients(p_.contact, p_.materials);
+    const MaterialParams& material = p_.materials[lightest.material];
+    contact::CollisionInput in;
+    in.impact_speed = p_.contact.expected_impact_speed;
+    in.radius = 0.5 * lightest.diameter;
+    in.density = material.density;
+    in.poisson_ratio = material.poisson_ratio;
+    in.shear_modulus = material.youngs_modulus / (2.0 * (1.0 + material.poisson_ratio));
+    const contact::PairCoefficients* c = nullptr;
     std::string contact;
     if (lightest.count >= 2) {
-      m_eff = 0.5 * lightest.mass;
+      in.m_eff = 0.5 * lightest.mass;
+      in.r_eff = 0.25 * lightest.diameter;
+      c = &table.pair(lightest.material, lightest.material);
       contact = "two " + millimetres(lightest.diameter) + " spheres";
     } else if (by_mass.size() >= 2) {
       const SphereGroup& next = *by_mass[1];
-      m_eff = lightest.mass * next.mass / (lightest.mass + next.mass);
+      in.m_eff = lightest.mass * next.mass / (lightest.mass + next.mass);
+      in.r_eff = 0.5 * lightest.diameter * next.diameter / (lightest.diameter + next.diameter);
+      c = &table.pair(lightest.material, next.material);
       contact = "a " + millimetres(lightest.diameter) + " and a " + millimetres(next.diameter) +
                 " sphere";
     } else if (any_wall()) {
-      m_eff = lightest.mass;
+      in.m_eff = lightest.mass;
+      in.r_eff = in.radius;
+      c = &table.wall(lightest.material);
       contact = "a " + millimetres(lightest.diameter) + " sphere on a wall";
     } else {
       return;  // one sphere and no walls: nothing ever collides
     }
-    const CollisionTime c = collision_time(kn, e, m_eff);
-    const double limit = 2.0 / c.omega0;
-    if (dt > limit) {
-      check_.fail(field, "must be at most the stability limit 2/ω0 = " + format_approx(limit) +
-                             " s of the stiffest contact (" + contact +
-                             ", kn = " + format_number(kn) + " N/m, m* = " + format_approx(m_eff) +
-                             " kg), got " + format_number(dt));
-    } else if (c.duration / dt < kMinStepsPerCollision) {
+    const contact::CollisionNumbers n = contact::collision_numbers(law, *c, in);
+    const bool linear = p_.contact.normal_model == contact::LinearSpring::kName;
+    const std::string coefficients =
+        linear ? "kn = " + format_number(kn) + " N/m, m* = " + format_approx(in.m_eff) + " kg"
+               : "E* = " + format_approx(c->e_star) + " Pa, R* = " + format_approx(in.r_eff) +
+                     " m, m* = " + format_approx(in.m_eff) + " kg, impact speed " +
+                     format_number(in.impact_speed) + " m/s";
+    if (dt > n.stability_limit) {
+      check_.fail(field, "must be at most the stability limit " + std::string(n.limit_name) +
+                             " = " + format_approx(n.stability_limit) +
+                             " s of the stiffest contact (" + contact + ", " + coefficients +
+                             "), got " + format_number(dt));
+    } else if (n.duration / dt < kMinStepsPerCollision) {
       warn(field,
-           "resolves the shortest collision (" + contact + ", tc = " + format_approx(c.duration) +
-               " s) in only " + format_approx(c.duration / dt) +
-               " steps; at most tc/20 = " + format_approx(c.duration / kMinStepsPerCollision) +
+           "resolves the shortest collision (" + contact + ", tc = " + format_approx(n.duration) +
+               " s) in only " + format_approx(n.duration / dt) +
+               " steps; at most tc/20 = " + format_approx(n.duration / kMinStepsPerCollision) +
                " s is advised, got " + format_number(dt));
     }
+  }
+
+  // The elastic constants the contact law reads are usable (to_params refuses bad ones).
+  bool materials_usable() const {
+    for (const MaterialParams& m : p_.materials)
+      if (!(m.youngs_modulus > 0.0) || !(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5) ||
+          !(m.density > 0.0))
+        return false;
+    return true;
   }
 
   void check_cfd_step() {

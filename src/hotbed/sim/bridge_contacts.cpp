@@ -5,7 +5,6 @@ namespace hotbed::sim {
 BridgeContacts::BridgeContacts(const params::CaseParams& p)
     : enabled_(p.bridges.enabled),
       continuous_(p.bridges.judgement == params::BridgeJudgement::kContinuous),
-      kn_(p.contact.normal_stiffness),
       radius_form_(p.bridges.radius),
       neck_cap_(p.bridges.neck_cap) {
   for (const params::MaterialParams& m : p.materials)

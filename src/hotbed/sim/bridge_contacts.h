@@ -3,14 +3,14 @@
 // lifecycle of bridges/bridge_lifecycle.h applied to the per-pair history (neck x², δmax and
 // the contact time live in contact::PairHistory beside the tangential displacement).
 //
-// Per contact and DEM step in contact: δmax = max(δmax, δ_e) with δ_e = δ − f_coh/kn, the
-// overlap the contact's load makes (see below); above T_soft the neck grows with the
-// temperature of the hotter sphere, x² += 3 γ r Δt/(2 μ_p(T)), capped at x = cap · r_min; the
-// bridge pulls the spheres together with f_coh = π x² σ along the normal. When the overlap
-// returns to zero the contact is judged: f_coh > f_rep,max = kn δmax sinters the two spheres'
-// bodies into one agglomerate, otherwise the bridge breaks. `judge: continuous` also sinters
-// during contact while the pair unloads (δ_e < δmax). A pair of two materials takes the hotter
-// sphere's (it sets μ_p).
+// Per contact and DEM step in contact: δmax = max(δmax, δ_e) with δ_e the overlap the
+// contact's load alone makes, asked of the normal sub-model (δ − f_coh/kn for the linear spring);
+// above T_soft the neck grows with the temperature of the hotter sphere, x² += 3 γ r Δt/(2 μ_p(T)),
+// capped at x = cap · r_min; the bridge pulls the spheres together with f_coh = π x² σ along the
+// normal. When the overlap returns to zero the contact is judged: f_coh > f_rep,max (the spring
+// force at δmax, kn δmax for the linear spring) sinters the two spheres' bodies into one
+// agglomerate, otherwise the bridge breaks. `judge: continuous` also sinters during contact while
+// the pair unloads (δ_e < δmax). A pair of two materials takes the hotter sphere's (it sets μ_p).
 //
 // Why δ_e and not δ: the bridge's pull adds f_coh/kn to the overlap of a resting contact, so
 // with δmax = max δ the inequality kn δmax ≥ f_coh would hold at every instant of a
@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "hotbed/bridges/bridge_lifecycle.h"
+#include "hotbed/contact/pair_coefficients.h"
 #include "hotbed/contact/pair_history.h"
 #include "hotbed/params/case_params.h"
 #include "hotbed/particles/particle_store.h"
@@ -42,35 +43,47 @@ class BridgeContacts {
   bool continuous() const { return continuous_; }
 
   /// One step in contact of entry k between spheres i and j with overlap `delta` [m]: grows
-  /// the bridge and returns its cohesion f_coh [N] (attractive, along the normal).
+  /// the bridge and returns its cohesion f_coh [N] (attractive, along the normal). The normal
+  /// sub-model `Normal` with the pair's coefficients `c` and reduced radius r_eff [m] gives δ_e.
+  template <typename Normal>
   double in_contact(contact::PairHistory& h, std::int64_t k, const particles::ParticleStore& p,
-                    int i, int j, double delta, double dt) const {
+                    int i, int j, double delta, double dt, const contact::PairCoefficients& c,
+                    double r_eff) const {
     const int m = hotter_material(p, i, j);
     bridges::BridgeState s{h.neck_squared[k], h.delta_max[k], 0.0, 0.0};
     const double r = bridges::bridge_radius(p.radius[i], p.radius[j], radius_form_);
     const double cap = bridges::neck_cap_radius(p.radius[i], p.radius[j], neck_cap_);
-    bridges::bridge_in_contact(s, elastic_overlap(s, m, delta), dt, hot(p, i, j), r, materials_[m],
-                               cap);
+    const double f_coh = bridges::bridge_cohesion(s, materials_[m]);
+    bridges::bridge_in_contact(s, Normal::elastic_overlap(c, delta, f_coh, r_eff), dt, hot(p, i, j),
+                               r, materials_[m], cap);
     h.neck_squared[k] = s.neck_squared;
     h.delta_max[k] = s.delta_max;
     return bridges::bridge_cohesion(s, materials_[m]);
   }
 
-  /// The judgement when entry k's overlap has returned to zero (kNone when it had no bridge).
+  /// The judgement when entry k's overlap has returned to zero (kNone when it had no bridge),
+  /// against f_rep,max = Normal's spring force at δmax.
+  template <typename Normal>
   bridges::Judgement at_separation(const contact::PairHistory& h, std::int64_t k,
-                                   const particles::ParticleStore& p, int i, int j) const {
+                                   const particles::ParticleStore& p, int i, int j,
+                                   const contact::PairCoefficients& c, double r_eff) const {
     if (h.neck_squared[k] <= 0.0) return {};
     bridges::BridgeState s{h.neck_squared[k], h.delta_max[k], h.contact_time[k], 0.0};
-    return bridges::bridge_at_separation(s, kn_, materials_[hotter_material(p, i, j)]);
+    return bridges::bridge_judged_at_separation(s, Normal::force_at(c, s.delta_max, r_eff),
+                                                materials_[hotter_material(p, i, j)]);
   }
 
   /// `judge: continuous`: whether entry k, in contact with overlap `delta`, sinters now.
+  template <typename Normal>
   bridges::Judgement during_contact(const contact::PairHistory& h, std::int64_t k,
-                                    const particles::ParticleStore& p, int i, int j,
-                                    double delta) const {
+                                    const particles::ParticleStore& p, int i, int j, double delta,
+                                    const contact::PairCoefficients& c, double r_eff) const {
     const int m = hotter_material(p, i, j);
     bridges::BridgeState s{h.neck_squared[k], h.delta_max[k], h.contact_time[k], 0.0};
-    return bridges::bridge_continuous_check(s, elastic_overlap(s, m, delta), kn_, materials_[m]);
+    const double f_coh = bridges::bridge_cohesion(s, materials_[m]);
+    return bridges::bridge_continuous_judgement(s, Normal::elastic_overlap(c, delta, f_coh, r_eff),
+                                                Normal::force_at(c, s.delta_max, r_eff),
+                                                materials_[m]);
   }
 
   /// π x² σ of entry k with the material of the hotter of spheres i and j [N].
@@ -81,11 +94,6 @@ class BridgeContacts {
   }
 
  private:
-  /// The overlap the contact's load makes, δ − f_coh/kn: the bridge's own pull excluded.
-  double elastic_overlap(const bridges::BridgeState& s, int material, double delta) const {
-    const double pulled_in = bridges::bridge_cohesion(s, materials_[material]) / kn_;
-    return delta > pulled_in ? delta - pulled_in : 0.0;
-  }
   static double hot(const particles::ParticleStore& p, int i, int j) {
     return p.temperature[i] > p.temperature[j] ? p.temperature[i] : p.temperature[j];
   }
@@ -95,7 +103,6 @@ class BridgeContacts {
 
   bool enabled_;
   bool continuous_;
-  double kn_;
   params::BridgeRadius radius_form_;
   double neck_cap_;
   std::vector<bridges::BridgeMaterial> materials_;

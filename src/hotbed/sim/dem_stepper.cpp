@@ -5,9 +5,8 @@
 
 #include "hotbed/bodies/multisphere_merge.h"
 #include "hotbed/bodies/rigid_integration.h"
-#include "hotbed/contact/normal_spring_dashpot.h"
-#include "hotbed/contact/plane_contact.h"
-#include "hotbed/contact/sphere_contact.h"
+#include "hotbed/contact/contact_law.h"
+#include "hotbed/contact/contact_law_builder.h"
 #include "hotbed/neighbor/spatial_order.h"
 
 namespace hotbed::sim {
@@ -28,7 +27,7 @@ int range_begin(const neighbor::VerletList& list, int t, int threads) {
 }  // namespace
 
 DemStepper::DemStepper(const params::CaseParams& p, int threads)
-    : model_(contact::make_contact_model(p.contact)),
+    : coefficients_(contact::make_coefficients(p.contact, p.materials)),
       bridges_(p),
       walls_(contact::make_walls(p.geometry)),
       gravity_(p.gravity.enabled ? p.gravity.acceleration : Vec3::Zero()),
@@ -37,7 +36,11 @@ DemStepper::DemStepper(const params::CaseParams& p, int threads)
       box_hi_(p.geometry.width, p.geometry.thickness, p.geometry.height),
       threads_(std::max(1, threads)),
       force_buffers_(threads_ - 1),
-      torque_buffers_(threads_ - 1) {}
+      torque_buffers_(threads_ - 1) {
+  // An unknown or incompatible law was refused by params::validate(); the default remains.
+  (void)contact::choose_law(p.contact, law_);
+  if (coefficients_.materials() == 1) uniform_ = &coefficients_.pair(0, 0);
+}
 
 int DemStepper::threads_for(std::size_t particles, int requested) {
   const int useful = static_cast<int>(particles / kMinParticlesPerThread);
@@ -54,7 +57,7 @@ void DemStepper::prepare(SimulationState& s) {
   // advance the contact history (the tangential displacement and the contact time).
   const std::vector<Vec3> pair_shear = s.pairs.shear, wall_shear = s.wall_shear;
   const std::vector<double> contact_time = s.pairs.contact_time;
-  compute_forces(s);
+  contact::with_law(law_, [&](auto law) { compute_forces<decltype(law)>(s); });
   s.pairs.shear = pair_shear;
   s.pairs.contact_time = contact_time;
   s.wall_shear = wall_shear;
@@ -64,8 +67,11 @@ Status DemStepper::step(SimulationState& s, ParticleForcing* forcing, bool bridg
   team_ = threads_for(s.particles.size(), threads_);
   const bool moved_far = integrate_first_half(s);
   if (moved_far) rebuild_neighbors(s);
-  compute_pair_forces(s, true, bridging);
-  finish_forces_and_integrate(s, true, forcing);
+  contact::with_law(law_, [&](auto law) {
+    using Law = decltype(law);
+    compute_pair_forces<Law>(s, true, bridging);
+    finish_forces_and_integrate<Law>(s, true, forcing);
+  });
   ++s.step;
   s.time = static_cast<double>(s.step) * dt_;
   return finish_bridges(s);
@@ -89,9 +95,11 @@ Status DemStepper::finish_bridges(SimulationState& s) {
   auto& p = s.particles;
   bool merged = false;
   for (std::size_t r = 0; r < ranges_.size(); ++r) {
-    s.ended_contact_times.insert(s.ended_contact_times.end(), ended_[r].begin(), ended_[r].end());
-    for (const bridges::Judgement& j : judged_[r]) s.judged_repulsion.push_back(j.f_rep_max);
-    for (const SinterEvent& e : sinters_[r]) {
+    const ContactEvents& events = events_[r];
+    s.ended_contact_times.insert(s.ended_contact_times.end(), events.ended.begin(),
+                                 events.ended.end());
+    for (const bridges::Judgement& j : events.judged) s.judged_repulsion.push_back(j.f_rep_max);
+    for (const SinterEvent& e : events.sinters) {
       if (p.body[e.i] >= 0 && p.body[e.i] == p.body[e.j]) continue;  // joined earlier this step
       auto m = bodies::merge(s.bodies, p, e.i, e.j);
       if (!m.ok())
@@ -163,9 +171,10 @@ std::vector<std::int32_t> DemStepper::sort_spatially(SimulationState& s) const {
   return new_of_old;
 }
 
+template <typename Law>
 void DemStepper::compute_forces(SimulationState& s) {
-  compute_pair_forces(s, false, false);
-  finish_forces_and_integrate(s, false, nullptr);
+  compute_pair_forces<Law>(s, false, false);
+  finish_forces_and_integrate<Law>(s, false, nullptr);
 }
 
 void DemStepper::update_ranges(const neighbor::VerletList& list) {
@@ -182,9 +191,7 @@ void DemStepper::update_ranges(const neighbor::VerletList& list) {
     for (int i = range.begin; i < range.end; ++i)
       for (int j : list.neighbors_of(i)) range.j_end = std::max(range.j_end, j + 1);
   }
-  ended_.resize(team_);
-  judged_.resize(team_);
-  sinters_.resize(team_);
+  events_.resize(team_);
   for (auto& b : force_buffers_) b.resize(list.particles());
   for (auto& b : torque_buffers_) b.resize(list.particles());
   ranges_list_builds_ = list.builds();
@@ -192,7 +199,21 @@ void DemStepper::update_ranges(const neighbor::VerletList& list) {
   ranges_particles_ = list.particles();
 }
 
+template <typename Law>
 void DemStepper::compute_pair_forces(SimulationState& s, bool advance, bool bridging) {
+  if (advance && bridging && bridges_.enabled()) {
+    pair_loop<Law>(s, [&](ContactEvents& e) {
+      return BridgeEvents<typename Law::Normal>{e, bridges_, s.particles, dt_};
+    });
+  } else if (advance) {
+    pair_loop<Law>(s, [](ContactEvents& e) { return ContactTimeEvents{e}; });
+  } else {
+    pair_loop<Law>(s, [](ContactEvents&) { return NoContactEvents{}; });
+  }
+}
+
+template <typename Law, typename MakeHooks>
+void DemStepper::pair_loop(SimulationState& s, MakeHooks make_hooks) {
   auto& p = s.particles;
   const auto& list = s.neighbors;
   auto& h = s.pairs;
@@ -205,21 +226,15 @@ void DemStepper::compute_pair_forces(SimulationState& s, bool advance, bool brid
     const ForceRange range = ranges_[r];
     Vec3* force = r == 0 ? p.force.data() : force_buffers_[r - 1].data();
     Vec3* torque = r == 0 ? p.torque.data() : torque_buffers_[r - 1].data();
-    std::vector<double>& ended = ended_[r];
-    std::vector<bridges::Judgement>& judged = judged_[r];
-    std::vector<SinterEvent>& sinters = sinters_[r];
-    ended.clear();
-    judged.clear();
-    sinters.clear();
-    const bool bridges = advance && bridging && bridges_.enabled();
+    events_[r].clear();
+    auto hooks = make_hooks(events_[r]);
     std::fill(force + range.begin, force + range.j_end, Vec3::Zero());
     std::fill(torque + range.begin, torque + range.j_end, Vec3::Zero());
-    const int begin = range.begin;
-    const int end = range.end;
-    for (int i = begin; i < end; ++i) {
+    for (int i = range.begin; i < range.end; ++i) {
       const Vec3 xi = p.position[i];
       const double ri = p.radius[i];
       const int body_i = p.body[i];
+      const int material_i = p.material[i];
       const auto neighbors = list.neighbors_of(i);
       const std::int64_t first = list.offset(i);
       for (std::size_t m = 0; m < neighbors.size(); ++m) {
@@ -231,14 +246,9 @@ void DemStepper::compute_pair_forces(SimulationState& s, bool advance, bool brid
         const bool same_body = body_i >= 0 && body_i == p.body[j];
         if (dist2 >= sum_r * sum_r || same_body) {
           if (h.touching[k]) {
-            if (advance && !same_body) {
-              ended.push_back(h.contact_time[k]);
-              if (bridges) {  // the overlap returned to zero: sinter or break
-                const bridges::Judgement judgement = bridges_.at_separation(h, k, p, i, j);
-                if (judgement.outcome != bridges::BridgeOutcome::kNone) judged.push_back(judgement);
-                if (judgement.outcome == bridges::BridgeOutcome::kSinter) sinters.push_back({i, j});
-              }
-            }
+            if (!same_body)
+              hooks.on_open(h, k, i, j, pair_coefficients(material_i, p.material[j]),
+                            contact::reduced_radius(ri, p.radius[j]));
             h.clear(k);
           }
           continue;
@@ -246,33 +256,27 @@ void DemStepper::compute_pair_forces(SimulationState& s, bool advance, bool brid
         const double inv_dist = 1.0 / std::sqrt(dist2);
         const double dist = dist2 * inv_dist;
         const Vec3 normal = d * inv_dist;
+        const double overlap = sum_r - dist;
         const double m_eff = contact::reduced_mass(p.mass[i], p.mass[j]);
-        const contact::ContactForce c = contact::sphere_contact(
-            model_, model_.friction, normal, sum_r - dist, ri, p.radius[j], p.velocity[i],
-            p.velocity[j], p.angular_velocity[i], p.angular_velocity[j], m_eff, dt_, h.shear[k]);
+        const double r_eff = contact::reduced_radius(ri, p.radius[j]);
+        const contact::PairCoefficients& c = pair_coefficients(material_i, p.material[j]);
+        const contact::ContactForce f_c = contact::pair_contact<Law>(
+            c, normal, overlap, ri, p.radius[j], p.velocity[i], p.velocity[j],
+            p.angular_velocity[i], p.angular_velocity[j], m_eff, r_eff, dt_, h.shear[k]);
         h.touching[k] = 1;
         h.contact_time[k] += dt_;
-        Vec3 f = c.force_on_i;
-        if (bridges) {
-          // The bridge pulls i towards j (normal points from i to j).
-          f += bridges_.in_contact(h, k, p, i, j, sum_r - dist, dt_) * normal;
-          if (bridges_.continuous()) {
-            const bridges::Judgement now = bridges_.during_contact(h, k, p, i, j, sum_r - dist);
-            if (now.outcome == bridges::BridgeOutcome::kSinter) {
-              judged.push_back(now);
-              sinters.push_back({i, j});
-            }
-          }
-        }
+        // A bridge pulls i towards j (the normal points from i to j).
+        const Vec3 f = f_c.force_on_i + hooks.on_contact(h, k, i, j, overlap, c, r_eff) * normal;
         force[i] += f;
         force[j] -= f;
-        torque[i] += c.torque_on_i;
-        torque[j] += c.torque_on_j;
+        torque[i] += f_c.torque_on_i;
+        torque[j] += f_c.torque_on_j;
       }
     }
   }
 }
 
+template <typename Law>
 void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick,
                                              ParticleForcing* forcing) {
   auto& p = s.particles;
@@ -290,7 +294,7 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick,
       f += force_buffers_[r - 1][i];
       tq += torque_buffers_[r - 1][i];
     }
-    add_wall_forces(s, i, f, tq);
+    add_wall_forces<Law>(s, i, f, tq);
     f += p.mass[i] * gravity_;
     p.force[i] = f;
     p.torque[i] = tq;
@@ -322,10 +326,11 @@ void DemStepper::kick_free_spheres(SimulationState& s) {
   }
 }
 
+template <typename Law>
 void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const {
   const auto& p = s.particles;
   const double r = p.radius[i];
-  double eta_n = -1.0;  // computed on the first wall touched: one square root per sphere
+  const contact::PairCoefficients& c = coefficients_.wall(p.material[i]);
   for (int w = 0; w < walls_.count; ++w) {
     const contact::Wall& wall = walls_.walls[w];
     const std::size_t slot = static_cast<std::size_t>(i) * contact::kWallSlots + walls_.slot[w];
@@ -337,22 +342,22 @@ void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) c
       }
       continue;
     }
-    if (eta_n < 0.0) eta_n = model_.damping_per_sqrt_mass * std::sqrt(p.mass[i]);
     const Vec3& v = p.velocity[i];
     const Vec3& omega = p.angular_velocity[i];
     Vec3& shear = s.wall_shear[slot];
+    const double mass = p.mass[i];
     switch (wall.axis) {
       case 0:
-        contact::plane_contact<0>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear, f,
-                                  tq);
+        contact::plane_contact<Law, 0>(c, wall.outward, overlap, r, mass, v, omega, dt_, shear, f,
+                                       tq);
         break;
       case 1:
-        contact::plane_contact<1>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear, f,
-                                  tq);
+        contact::plane_contact<Law, 1>(c, wall.outward, overlap, r, mass, v, omega, dt_, shear, f,
+                                       tq);
         break;
       default:
-        contact::plane_contact<2>(model_, wall.outward, overlap, r, v, omega, eta_n, dt_, shear, f,
-                                  tq);
+        contact::plane_contact<Law, 2>(c, wall.outward, overlap, r, mass, v, omega, dt_, shear, f,
+                                       tq);
         break;
     }
     s.wall_touching[slot] = 1;

@@ -6,6 +6,8 @@
 //   F(t+Δt) from the new positions and the half-step velocities
 //   v(t+Δt) = v(t+½Δt) + ½Δt F(t+Δt)/m
 //
+// Contacts follow the case's contact law (contact/law_registry.h), chosen once: the force
+// passes are templates over the law, called through contact::with_law each step.
 // Forces are accumulated per thread into private buffers over balanced ranges of the half
 // list and summed in thread order, so results depend on the thread count but never on the
 // scheduling.
@@ -13,12 +15,14 @@
 #include <cstdint>
 #include <vector>
 
-#include "hotbed/contact/contact_model.h"
+#include "hotbed/contact/law_registry.h"
+#include "hotbed/contact/pair_coefficients.h"
 #include "hotbed/contact/walls.h"
 #include "hotbed/core/error.h"
 #include "hotbed/core/vec3.h"
 #include "hotbed/params/case_params.h"
 #include "hotbed/sim/bridge_contacts.h"
+#include "hotbed/sim/contact_hooks.h"
 #include "hotbed/sim/simulation_state.h"
 
 namespace hotbed::sim {
@@ -34,6 +38,7 @@ class ParticleForcing {
 
 class DemStepper {
  public:
+  /// The case must have passed params::validate() (its contact law is known and compatible).
   DemStepper(const params::CaseParams& p, int threads);
 
   /// Builds the neighbour list and the forces of the current positions (before the first step).
@@ -65,20 +70,33 @@ class DemStepper {
   std::vector<std::int32_t> sort_spatially(SimulationState& s) const;
   /// Pair, wall and gravity forces for the current positions (no kick, no history change
   /// that lasts, no bridges).
+  template <typename Law>
   void compute_forces(SimulationState& s);
   /// Sphere–sphere forces; `advance` (a real step) records the contacts that ended and, with
-  /// `bridging`, grows and judges the bridges.
+  /// `bridging`, grows and judges the bridges: it picks the hook set of contact_hooks.h.
+  template <typename Law>
   void compute_pair_forces(SimulationState& s, bool advance, bool bridging);
+  /// The half-list loop over every range, with one hook set per range.
+  template <typename Law, typename MakeHooks>
+  void pair_loop(SimulationState& s, MakeHooks make_hooks);
   /// Hands the step's judged contacts to the state and merges the sintered pairs.
   Status finish_bridges(SimulationState& s);
   /// Sums the thread buffers, adds walls, gravity and `forcing`, and with `kick` the second
   /// half kick.
+  template <typename Law>
   void finish_forces_and_integrate(SimulationState& s, bool kick, ParticleForcing* forcing);
   /// The second half kick of the free spheres.
   void kick_free_spheres(SimulationState& s);
+  template <typename Law>
   void add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const;
+  /// The coefficients of the pair of materials (a, b).
+  const contact::PairCoefficients& pair_coefficients(int a, int b) const {
+    return uniform_ ? *uniform_ : coefficients_.pair(a, b);
+  }
 
-  contact::ContactModel model_;
+  contact::LawChoice law_;
+  contact::CoefficientTable coefficients_;
+  const contact::PairCoefficients* uniform_ = nullptr;  ///< the only pair of a one-material case
   BridgeContacts bridges_;
   contact::WallSet walls_;
   Vec3 gravity_;
@@ -100,9 +118,7 @@ class DemStepper {
   std::vector<std::vector<Vec3>> torque_buffers_;
   // What each range saw this step: contacts that ended (their duration [s]), bridges judged,
   // pairs to sinter; handed to the state in range order (deterministic).
-  std::vector<std::vector<double>> ended_;
-  std::vector<std::vector<bridges::Judgement>> judged_;
-  std::vector<std::vector<SinterEvent>> sinters_;
+  std::vector<ContactEvents> events_;
 };
 
 }  // namespace hotbed::sim
