@@ -2,14 +2,18 @@
 // a LAMMPS data file, kn = 800 N/m, e = 0.9, μ = 0.3, kt = 2/7 kn, no tangential dashpot,
 // dt = 5e-7 s, five walls, gravity, skin 1e-4 m. Times the stepping loop only (as LAMMPS'
 // "Loop time") and prints: hotbed <phase> <threads> <particle_steps_per_s>
-// plus, on stderr, neighbour builds and contacts per particle for comparison with the peers.
+// plus, on stderr, neighbour builds and contacts per particle for comparison with the peers,
+// and a digest of the final positions and velocities (equal digests: bit-identical runs).
 //
 // usage: dem_reference PHASE DATA_FILE STEPS THREADS
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
+#include "hotbed/core/sha256.h"
 #include "hotbed/core/timer.h"
 #include "hotbed/particles/insertion.h"
 #include "hotbed/sim/dem_stepper.h"
@@ -17,6 +21,25 @@
 #include "hotbed/stats/frame_stats.h"
 
 using namespace hotbed;
+
+namespace {
+
+// First 16 hex digits of the SHA-256 of the positions and velocities in sphere-id order.
+std::string state_digest(const sim::SimulationState& s) {
+  const auto& p = s.particles;
+  std::vector<std::size_t> by_id(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) by_id[k] = k;
+  std::sort(by_id.begin(), by_id.end(),
+            [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  Sha256 hash;
+  for (std::size_t k : by_id) {
+    hash.update({reinterpret_cast<const char*>(p.position[k].data()), 3 * sizeof(double)});
+    hash.update({reinterpret_cast<const char*>(p.velocity[k].data()), 3 * sizeof(double)});
+  }
+  return hash.hex().substr(0, 16);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 5) {
@@ -50,9 +73,9 @@ int main(int argc, char** argv) {
   std::printf("hotbed %s %d %.0f\n", phase.c_str(), threads, n * steps / seconds);
   std::fprintf(stderr,
                "# hotbed %s threads=%d loop=%.3fs builds=%lld contacts/particle=%.3f "
-               "wall contacts/particle=%.3f\n",
+               "wall contacts/particle=%.3f state=%s\n",
                phase.c_str(), threads, seconds,
                static_cast<long long>(s.neighbors.builds() - builds_before),
-               2.0 * frame.contacts / n, frame.wall_contacts / n);
+               2.0 * frame.contacts / n, frame.wall_contacts / n, state_digest(s).c_str());
   return 0;
 }

@@ -7,7 +7,8 @@
 //
 // Per contact, with unit normal n (i → j), overlap δ > 0 [m], R* [m], m* [kg]:
 //   spring   (f_s, S_n)   = Normal::spring(δ, R*)              f_s ≥ 0 [N], S_n [N/m]
-//   dashpots η_n, η_t     = Damping::normal(S_n, m*), Damping::tangential(η_n, S_t, m*)
+//   dashpots η_n, η_t     = Damping::normal(S_n, d), Damping::tangential(η_n, S_t, d), with
+//                           d = Damping::pair_constant(m*) kept per neighbour-list entry
 //   normal force on i       −(f_s + η_n v_n) n,   v_n = (v_i − v_j)·n
 //   tangential              S_t = Tangential::stiffness(δ, R*); the history rotated into the
 //                           tangent plane, then Tangential::force(S_t, η_t, μ f_s, v_t)
@@ -40,23 +41,24 @@ struct ContactForce {
 inline double reduced_radius(double r_i, double r_j) { return r_i * r_j / (r_i + r_j); }
 
 /// One sphere–sphere contact under the law; updates the tangential history `shear` in place.
+/// `damping` is Law::Damping::pair_constant(c, m*).
 template <typename Law>
 [[gnu::always_inline]] inline ContactForce pair_contact(const PairCoefficients& c, const Vec3& n,
                                                         double overlap, double r_i, double r_j,
                                                         const Vec3& v_i, const Vec3& v_j,
                                                         const Vec3& w_i, const Vec3& w_j,
-                                                        double m_eff, double r_eff, double dt,
+                                                        double damping, double r_eff, double dt,
                                                         Vec3& shear) {
   const Vec3 v_r = v_i - v_j;
   const double v_n = v_r.dot(n);
   const NormalSpring spring = Law::Normal::spring(c, overlap, r_eff);
-  const double eta_n = Law::Damping::normal(c, spring, m_eff);
+  const double eta_n = Law::Damping::normal(c, spring, damping);
   const Vec3 f_normal = -(spring.force + eta_n * v_n) * n;
 
   const Vec3 v_c = v_r + (r_i * w_i + r_j * w_j).cross(n);
   const Vec3 v_t = v_c - v_c.dot(n) * n;
   const double s_t = Law::Tangential::stiffness(c, overlap, r_eff);
-  const double eta_t = Law::Damping::tangential(c, eta_n, s_t, m_eff);
+  const double eta_t = Law::Damping::tangential(c, eta_n, s_t, damping);
   rotate_into_tangent_plane(n, shear);
   const Vec3 f_t = Law::Tangential::force(s_t, eta_t, c.friction * spring.force, v_t, dt, shear);
 
@@ -64,25 +66,25 @@ template <typename Law>
   return {f_normal + f_t, r_i * n_cross_ft, r_j * n_cross_ft};
 }
 
-/// Adds to `force` [N] and `torque` [N m] the contact of a sphere (radius r [m], mass m [kg],
-/// velocity v, angular velocity w) with the plane whose unit normal from the sphere towards the
-/// wall is outward · e_Axis; δ > 0 [m]. The normal never turns, so the history needs no
-/// rotation and only its two tangential components are stored; working component by component
-/// keeps the sphere's vectors out of memory round trips.
+/// Adds to `force` [N] and `torque` [N m] the contact of a sphere (radius r [m], damping
+/// constant Law::Damping::pair_constant(c, m_i), velocity v, angular velocity w) with the plane
+/// whose unit normal from the sphere towards the wall is outward · e_Axis; δ > 0 [m]. The normal
+/// never turns, so the history needs no rotation and only its two tangential components are stored;
+/// working component by component keeps the sphere's vectors out of memory round trips.
 template <typename Law, int Axis>
 [[gnu::always_inline]] inline void plane_contact(const PairCoefficients& c, double outward,
-                                                 double overlap, double r, double mass,
+                                                 double overlap, double r, double damping,
                                                  const Vec3& v, const Vec3& w, double dt,
                                                  Vec3& shear, Vec3& force, Vec3& torque) {
   constexpr int a1 = (Axis + 1) % 3, a2 = (Axis + 2) % 3;
   const double v_n = outward * v[Axis];
   const NormalSpring spring = Law::Normal::spring(c, overlap, r);
-  const double eta_n = Law::Damping::normal(c, spring, mass);
+  const double eta_n = Law::Damping::normal(c, spring, damping);
   // (r ω) × n has no component along n: only the two tangential axes move.
   const Eigen::Vector2d v_t(v[a1] + r * outward * w[a2], v[a2] - r * outward * w[a1]);
   Eigen::Vector2d stored(shear[a1], shear[a2]);
   const double s_t = Law::Tangential::stiffness(c, overlap, r);
-  const double eta_t = Law::Damping::tangential(c, eta_n, s_t, mass);
+  const double eta_t = Law::Damping::tangential(c, eta_n, s_t, damping);
   const Eigen::Vector2d f_t =
       Law::Tangential::force(s_t, eta_t, c.friction * spring.force, v_t, dt, stored);
   shear[Axis] = 0.0;

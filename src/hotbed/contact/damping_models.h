@@ -9,7 +9,10 @@
 //                              η_n = 2 √(5/6) |β| √(S_n m*),  η_t = 2 √(5/6) |β| √(S_t m*)
 //                              restitution close to e, not exact (measured in the tests)
 //
-// Both return dashpot coefficients [kg/s]; the kernels apply them against the motion.
+// Both return dashpot coefficients [kg/s]; the kernels apply them against the motion. What
+// does not change while a pair stays in the neighbour list, pair_constant(c, m*), is computed
+// at the list build and kept per entry (η_n itself for "linear", m* for "tsuji"), so the
+// pair loop reads one number instead of two masses, a division and a square root.
 
 #include <cmath>
 #include <string_view>
@@ -30,12 +33,16 @@ struct LinearDamping {
   static constexpr std::string_view kName = "linear";
   static constexpr bool kNeedsLinearSpring = true;  ///< its coefficient is built from kn
 
-  [[gnu::always_inline]] static double normal(const PairCoefficients& c, const NormalSpring&,
-                                              double m_eff) {
+  /// η_n = damping_per_sqrt_mass √m* [kg/s]: the whole dashpot is constant per pair.
+  static double pair_constant(const PairCoefficients& c, double m_eff) {
     return c.damping_per_sqrt_mass * std::sqrt(m_eff);
   }
+  [[gnu::always_inline]] static double normal(const PairCoefficients&, const NormalSpring&,
+                                              double eta_n) {
+    return eta_n;
+  }
   [[gnu::always_inline]] static double tangential(const PairCoefficients& c, double eta_n,
-                                                  double /*s_t*/, double /*m_eff*/) {
+                                                  double /*s_t*/, double /*constant*/) {
     return c.tangential_damping_ratio * eta_n;
   }
 };
@@ -44,6 +51,8 @@ struct TsujiDamping {
   static constexpr std::string_view kName = "tsuji";
   static constexpr bool kNeedsLinearSpring = false;
 
+  /// m* [kg]: the stiffness changes with the overlap, the mass does not.
+  static double pair_constant(const PairCoefficients&, double m_eff) { return m_eff; }
   [[gnu::always_inline]] static double normal(const PairCoefficients& c, const NormalSpring& s,
                                               double m_eff) {
     return c.tsuji_damping * std::sqrt(s.stiffness * m_eff);

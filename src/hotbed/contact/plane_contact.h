@@ -18,10 +18,9 @@ template <int Axis>
                                                  double overlap, double r, const Vec3& v,
                                                  const Vec3& w, double eta_n, double dt,
                                                  Vec3& shear, Vec3& force, Vec3& torque) {
-  // With damping_per_sqrt_mass = η_n and a unit mass the law's η_n is the given one exactly.
-  PairCoefficients c = linear_coefficients(m, m.wall_friction);
-  c.damping_per_sqrt_mass = eta_n;
-  plane_contact<PaperLinearLaw, Axis>(c, outward, overlap, r, 1.0, v, w, dt, shear, force, torque);
+  // The linear damping's per-pair constant is η_n itself.
+  plane_contact<PaperLinearLaw, Axis>(linear_coefficients(m, m.wall_friction), outward, overlap, r,
+                                      eta_n, v, w, dt, shear, force, torque);
 }
 
 }  // namespace hotbed::contact

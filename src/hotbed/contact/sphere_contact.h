@@ -23,8 +23,9 @@ namespace hotbed::contact {
                                                           const Vec3& w_j, double m_eff, double dt,
                                                           Vec3& shear) {
   // The linear law ignores R*; a wall (r_j = 0) has none.
-  return pair_contact<PaperLinearLaw>(linear_coefficients(m, friction), n, overlap, r_i, r_j, v_i,
-                                      v_j, w_i, w_j, m_eff, 0.0, dt, shear);
+  const PairCoefficients c = linear_coefficients(m, friction);
+  return pair_contact<PaperLinearLaw>(c, n, overlap, r_i, r_j, v_i, v_j, w_i, w_j,
+                                      LinearDamping::pair_constant(c, m_eff), 0.0, dt, shear);
 }
 
 }  // namespace hotbed::contact

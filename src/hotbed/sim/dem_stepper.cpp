@@ -126,12 +126,18 @@ bool DemStepper::integrate_first_half(SimulationState& s) {
   // The displacement check of the Verlet list rides along with the drift.
 #pragma omp parallel for schedule(static) num_threads(team_) reduction(|| : moved_far)
   for (int i = 0; i < n; ++i) {
+    // Through locals: the skin check must not reload a position just stored component by
+    // component (a store-forwarding stall that cost a third of this loop).
+    Vec3 x = p.position[i];
     if (p.body[i] < 0) {  // members move with their body below
-      p.velocity[i] += (half / p.mass[i]) * p.force[i];
-      p.position[i] += dt_ * p.velocity[i];
-      p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+      Vec3 v = p.velocity[i];
+      add_scaled(v, half / p.mass[i], p.force[i]);
+      add_scaled(x, dt_, v);
+      p.velocity[i] = v;
+      p.position[i] = x;
+      add_scaled(p.angular_velocity[i], half / p.inertia[i], p.torque[i]);
     }
-    moved_far = moved_far || (p.position[i] - x_build[i]).squaredNorm() > limit2;
+    moved_far = moved_far || (x - x_build[i]).squaredNorm() > limit2;
   }
   if (s.bodies.size() > 0) {
     bodies::initial_integrate(s.bodies, p, dt_);
@@ -212,12 +218,38 @@ void DemStepper::compute_pair_forces(SimulationState& s, bool advance, bool brid
   }
 }
 
+template <typename Law>
+void DemStepper::update_damping_constants(const SimulationState& s) {
+  const auto& list = s.neighbors;
+  const auto& p = s.particles;
+  if (damping_list_builds_ == list.builds() && wall_damping_.size() == p.size() &&
+      pair_damping_.size() == static_cast<std::size_t>(list.entries()))
+    return;
+  pair_damping_.resize(static_cast<std::size_t>(list.entries()));
+  wall_damping_.resize(p.size());
+  for (int i = 0; i < list.particles(); ++i) {
+    const auto neighbors = list.neighbors_of(i);
+    const std::int64_t first = list.offset(i);
+    for (std::size_t m = 0; m < neighbors.size(); ++m) {
+      const int j = neighbors[m];
+      pair_damping_[first + static_cast<std::int64_t>(m)] =
+          Law::Damping::pair_constant(pair_coefficients(p.material[i], p.material[j]),
+                                      contact::reduced_mass(p.mass[i], p.mass[j]));
+    }
+  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    wall_damping_[i] = Law::Damping::pair_constant(coefficients_.wall(p.material[i]), p.mass[i]);
+  damping_list_builds_ = list.builds();
+}
+
 template <typename Law, typename MakeHooks>
 void DemStepper::pair_loop(SimulationState& s, MakeHooks make_hooks) {
   auto& p = s.particles;
   const auto& list = s.neighbors;
   auto& h = s.pairs;
   update_ranges(list);
+  update_damping_constants<Law>(s);
+  const double* damping = pair_damping_.data();
   const int ranges = static_cast<int>(ranges_.size());
   // One range per thread, but a range's results go to its own buffer whichever thread runs
   // it, so the sums never depend on the scheduling.
@@ -257,12 +289,11 @@ void DemStepper::pair_loop(SimulationState& s, MakeHooks make_hooks) {
         const double dist = dist2 * inv_dist;
         const Vec3 normal = d * inv_dist;
         const double overlap = sum_r - dist;
-        const double m_eff = contact::reduced_mass(p.mass[i], p.mass[j]);
         const double r_eff = contact::reduced_radius(ri, p.radius[j]);
         const contact::PairCoefficients& c = pair_coefficients(material_i, p.material[j]);
         const contact::ContactForce f_c = contact::pair_contact<Law>(
             c, normal, overlap, ri, p.radius[j], p.velocity[i], p.velocity[j],
-            p.angular_velocity[i], p.angular_velocity[j], m_eff, r_eff, dt_, h.shear[k]);
+            p.angular_velocity[i], p.angular_velocity[j], damping[k], r_eff, dt_, h.shear[k]);
         h.touching[k] = 1;
         h.contact_time[k] += dt_;
         // A bridge pulls i towards j (the normal points from i to j).
@@ -295,13 +326,13 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick,
       tq += torque_buffers_[r - 1][i];
     }
     add_wall_forces<Law>(s, i, f, tq);
-    f += p.mass[i] * gravity_;
+    add_scaled(f, p.mass[i], gravity_);
     p.force[i] = f;
     p.torque[i] = tq;
     // Free spheres take their second half kick here; members wait for their body.
     if (kick && !forcing && p.body[i] < 0) {
-      p.velocity[i] += (half / p.mass[i]) * f;
-      p.angular_velocity[i] += (half / p.inertia[i]) * tq;
+      add_scaled(p.velocity[i], half / p.mass[i], f);
+      add_scaled(p.angular_velocity[i], half / p.inertia[i], tq);
     }
   }
   if (forcing) {
@@ -321,8 +352,8 @@ void DemStepper::kick_free_spheres(SimulationState& s) {
 #pragma omp parallel for schedule(static) num_threads(team_)
   for (int i = 0; i < n; ++i) {
     if (p.body[i] >= 0) continue;
-    p.velocity[i] += (half / p.mass[i]) * p.force[i];
-    p.angular_velocity[i] += (half / p.inertia[i]) * p.torque[i];
+    add_scaled(p.velocity[i], half / p.mass[i], p.force[i]);
+    add_scaled(p.angular_velocity[i], half / p.inertia[i], p.torque[i]);
   }
 }
 
@@ -345,19 +376,19 @@ void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) c
     const Vec3& v = p.velocity[i];
     const Vec3& omega = p.angular_velocity[i];
     Vec3& shear = s.wall_shear[slot];
-    const double mass = p.mass[i];
+    const double damping = wall_damping_[i];
     switch (wall.axis) {
       case 0:
-        contact::plane_contact<Law, 0>(c, wall.outward, overlap, r, mass, v, omega, dt_, shear, f,
-                                       tq);
+        contact::plane_contact<Law, 0>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear,
+                                       f, tq);
         break;
       case 1:
-        contact::plane_contact<Law, 1>(c, wall.outward, overlap, r, mass, v, omega, dt_, shear, f,
-                                       tq);
+        contact::plane_contact<Law, 1>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear,
+                                       f, tq);
         break;
       default:
-        contact::plane_contact<Law, 2>(c, wall.outward, overlap, r, mass, v, omega, dt_, shear, f,
-                                       tq);
+        contact::plane_contact<Law, 2>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear,
+                                       f, tq);
         break;
     }
     s.wall_touching[slot] = 1;

@@ -89,6 +89,10 @@ class DemStepper {
   void kick_free_spheres(SimulationState& s);
   template <typename Law>
   void add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const;
+  /// Damping constants of every list entry and of every sphere against the walls
+  /// (Law::Damping::pair_constant), recomputed after each list build.
+  template <typename Law>
+  void update_damping_constants(const SimulationState& s);
   /// The coefficients of the pair of materials (a, b).
   const contact::PairCoefficients& pair_coefficients(int a, int b) const {
     return uniform_ ? *uniform_ : coefficients_.pair(a, b);
@@ -119,6 +123,9 @@ class DemStepper {
   // What each range saw this step: contacts that ended (their duration [s]), bridges judged,
   // pairs to sinter; handed to the state in range order (deterministic).
   std::vector<ContactEvents> events_;
+  std::vector<double> pair_damping_;  ///< per list entry
+  std::vector<double> wall_damping_;  ///< per sphere
+  std::int64_t damping_list_builds_ = -1;
 };
 
 }  // namespace hotbed::sim
