@@ -43,6 +43,33 @@ hotbed_module(stats DEPS hotbed_particles hotbed_contact hotbed_bodies hotbed_ga
 hotbed_module(sim DEPS hotbed_io hotbed_stats hotbed_gas hotbed_coupling hotbed_bridges hotbed_energy hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
                        hotbed_bodies hotbed_io spdlog::spdlog)
 
+# The batched contact kernel (sim/pair_batch.h), built once per instruction set and chosen at
+# run time: the same binary runs on any x86-64 and uses AVX2 or AVX-512 where the CPU has them.
+# HOTBED_ISA forces one (a CPU without it then cannot run the binary).
+set(HOTBED_ISA "auto" CACHE STRING "Batched contact kernel: auto, baseline, avx2 or avx512")
+set_property(CACHE HOTBED_ISA PROPERTY STRINGS auto baseline avx2 avx512)
+if(NOT HOTBED_ISA MATCHES "^(auto|baseline|avx2|avx512)$")
+  message(FATAL_ERROR "HOTBED_ISA must be auto, baseline, avx2 or avx512, got ${HOTBED_ISA}")
+endif()
+set(hotbed_isas baseline)
+set(hotbed_isa_flags_baseline "")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  list(APPEND hotbed_isas avx2 avx512)
+  set(hotbed_isa_flags_avx2 -march=x86-64-v3)
+  set(hotbed_isa_flags_avx512 -march=x86-64-v4 -mprefer-vector-width=512)
+endif()
+foreach(isa ${hotbed_isas})
+  add_library(hotbed_pair_batch_${isa} OBJECT sim/isa/pair_batch_kernel.cpp)
+  target_link_libraries(hotbed_pair_batch_${isa} PRIVATE hotbed_base)
+  target_compile_definitions(hotbed_pair_batch_${isa} PRIVATE HOTBED_ISA_NAMESPACE=${isa})
+  target_compile_options(hotbed_pair_batch_${isa} PRIVATE ${hotbed_isa_flags_${isa}}
+                         -fno-math-errno -fno-trapping-math)
+  target_sources(hotbed_sim PRIVATE $<TARGET_OBJECTS:hotbed_pair_batch_${isa}>)
+  string(TOUPPER ${isa} isa_upper)
+  target_compile_definitions(hotbed_sim PRIVATE HOTBED_HAVE_${isa_upper})
+endforeach()
+target_compile_definitions(hotbed_sim PRIVATE HOTBED_FORCED_ISA="${HOTBED_ISA}")
+
 add_library(hotbed_engine INTERFACE)
 target_link_libraries(hotbed_engine INTERFACE hotbed_sim)
 if(TARGET hotbed_case)

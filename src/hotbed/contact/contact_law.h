@@ -31,38 +31,38 @@ struct ContactLaw {
   using Tangential = TangentialModel;
 };
 
-struct ContactForce {
-  Vec3 force_on_i;   ///< [N]
-  Vec3 torque_on_i;  ///< [N m] about the centre of i
-  Vec3 torque_on_j;  ///< [N m] about the centre of j
+template <typename V>
+struct BasicContactForce {
+  V force_on_i;   ///< [N]
+  V torque_on_i;  ///< [N m] about the centre of i
+  V torque_on_j;  ///< [N m] about the centre of j
 };
+using ContactForce = BasicContactForce<Vec3>;
 
 /// Reduced radius R* = r_i r_j/(r_i + r_j) [m].
 inline double reduced_radius(double r_i, double r_j) { return r_i * r_j / (r_i + r_j); }
 
 /// One sphere–sphere contact under the law; updates the tangential history `shear` in place.
-/// `damping` is Law::Damping::pair_constant(c, m*).
-template <typename Law>
-[[gnu::always_inline]] inline ContactForce pair_contact(const PairCoefficients& c, const Vec3& n,
-                                                        double overlap, double r_i, double r_j,
-                                                        const Vec3& v_i, const Vec3& v_j,
-                                                        const Vec3& w_i, const Vec3& w_j,
-                                                        double damping, double r_eff, double dt,
-                                                        Vec3& shear) {
-  const Vec3 v_r = v_i - v_j;
+/// `damping` is Law::Damping::pair_constant(c, m*). V: Vec3, or PlainVec3 in batched loops
+/// (plain_vec3.h), with the same result to the bit.
+template <typename Law, typename V = Vec3>
+[[gnu::always_inline]] inline BasicContactForce<V> pair_contact(
+    const PairCoefficients& c, const V& n, double overlap, double r_i, double r_j, const V& v_i,
+    const V& v_j, const V& w_i, const V& w_j, double damping, double r_eff, double dt, V& shear) {
+  const V v_r = v_i - v_j;
   const double v_n = v_r.dot(n);
   const NormalSpring spring = Law::Normal::spring(c, overlap, r_eff);
   const double eta_n = Law::Damping::normal(c, spring, damping);
-  const Vec3 f_normal = -(spring.force + eta_n * v_n) * n;
+  const V f_normal = -(spring.force + eta_n * v_n) * n;
 
-  const Vec3 v_c = v_r + (r_i * w_i + r_j * w_j).cross(n);
-  const Vec3 v_t = v_c - v_c.dot(n) * n;
+  const V v_c = v_r + (r_i * w_i + r_j * w_j).cross(n);
+  const V v_t = v_c - v_c.dot(n) * n;
   const double s_t = Law::Tangential::stiffness(c, overlap, r_eff);
   const double eta_t = Law::Damping::tangential(c, eta_n, s_t, damping);
   rotate_into_tangent_plane(n, shear);
-  const Vec3 f_t = Law::Tangential::force(s_t, eta_t, c.friction * spring.force, v_t, dt, shear);
+  const V f_t = Law::Tangential::force(s_t, eta_t, c.friction * spring.force, v_t, dt, shear);
 
-  const Vec3 n_cross_ft = n.cross(f_t);
+  const V n_cross_ft = n.cross(f_t);
   return {f_normal + f_t, r_i * n_cross_ft, r_j * n_cross_ft};
 }
 

@@ -9,8 +9,10 @@
 
 namespace hotbed::contact {
 
-/// Projects `stored` onto the plane normal to the unit vector n and restores its length.
-[[gnu::always_inline]] inline void rotate_into_tangent_plane(const Vec3& n, Vec3& stored) {
+/// Projects `stored` onto the plane normal to the unit vector n and restores its length
+/// (V: Vec3, or contact::PlainVec3 in batched loops).
+template <typename V>
+[[gnu::always_inline]] inline void rotate_into_tangent_plane(const V& n, V& stored) {
   // Factor √(l²/p²) = (1 − x)^(−½), x = (s·n)²/l². The normal turns little in one step, so x is
   // tiny and the series 1 + x/2 + 3x²/8 is exact to round-off below x = 1e-5.
   const double length2 = stored.squaredNorm();

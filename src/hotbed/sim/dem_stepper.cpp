@@ -36,7 +36,9 @@ DemStepper::DemStepper(const params::CaseParams& p, int threads)
       box_hi_(p.geometry.width, p.geometry.thickness, p.geometry.height),
       threads_(std::max(1, threads)),
       force_buffers_(threads_ - 1),
-      torque_buffers_(threads_ - 1) {
+      torque_buffers_(threads_ - 1),
+      batch_kernel_(pair_batch_kernel(selected_isa())) {
+  isa_ = selected_isa();
   // An unknown or incompatible law was refused by params::validate(); the default remains.
   (void)contact::choose_law(p.contact, law_);
   if (coefficients_.materials() == 1) uniform_ = &coefficients_.pair(0, 0);
@@ -198,6 +200,7 @@ void DemStepper::update_ranges(const neighbor::VerletList& list) {
       for (int j : list.neighbors_of(i)) range.j_end = std::max(range.j_end, j + 1);
   }
   events_.resize(team_);
+  batches_.resize(team_);
   for (auto& b : force_buffers_) b.resize(list.particles());
   for (auto& b : torque_buffers_) b.resize(list.particles());
   ranges_list_builds_ = list.builds();
@@ -245,11 +248,8 @@ void DemStepper::update_damping_constants(const SimulationState& s) {
 template <typename Law, typename MakeHooks>
 void DemStepper::pair_loop(SimulationState& s, MakeHooks make_hooks) {
   auto& p = s.particles;
-  const auto& list = s.neighbors;
-  auto& h = s.pairs;
-  update_ranges(list);
+  update_ranges(s.neighbors);
   update_damping_constants<Law>(s);
-  const double* damping = pair_damping_.data();
   const int ranges = static_cast<int>(ranges_.size());
   // One range per thread, but a range's results go to its own buffer whichever thread runs
   // it, so the sums never depend on the scheduling.
@@ -262,49 +262,159 @@ void DemStepper::pair_loop(SimulationState& s, MakeHooks make_hooks) {
     auto hooks = make_hooks(events_[r]);
     std::fill(force + range.begin, force + range.j_end, Vec3::Zero());
     std::fill(torque + range.begin, torque + range.j_end, Vec3::Zero());
-    for (int i = range.begin; i < range.end; ++i) {
-      const Vec3 xi = p.position[i];
-      const double ri = p.radius[i];
-      const int body_i = p.body[i];
-      const int material_i = p.material[i];
-      const auto neighbors = list.neighbors_of(i);
-      const std::int64_t first = list.offset(i);
-      for (std::size_t m = 0; m < neighbors.size(); ++m) {
-        const int j = neighbors[m];
-        const std::int64_t k = first + static_cast<std::int64_t>(m);
-        const Vec3 d = p.position[j] - xi;
-        const double sum_r = ri + p.radius[j];
-        const double dist2 = d.squaredNorm();
-        const bool same_body = body_i >= 0 && body_i == p.body[j];
-        if (dist2 >= sum_r * sum_r || same_body) {
-          if (h.touching[k]) {
-            if (!same_body)
-              hooks.on_open(h, k, i, j, pair_coefficients(material_i, p.material[j]),
-                            contact::reduced_radius(ri, p.radius[j]));
-            h.clear(k);
-          }
-          continue;
+    if (uniform_)
+      range_batched(s, range, hooks, force, torque, batches_[r]);
+    else
+      range_one_by_one<Law>(s, range, hooks, force, torque);
+  }
+}
+
+template <typename Law, typename Hooks>
+void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, Hooks& hooks,
+                                  Vec3* force, Vec3* torque) {
+  auto& p = s.particles;
+  const auto& list = s.neighbors;
+  auto& h = s.pairs;
+  const double* damping = pair_damping_.data();
+  for (int i = range.begin; i < range.end; ++i) {
+    const Vec3 xi = p.position[i];
+    const double ri = p.radius[i];
+    const int body_i = p.body[i];
+    const int material_i = p.material[i];
+    const auto neighbors = list.neighbors_of(i);
+    const std::int64_t first = list.offset(i);
+    for (std::size_t m = 0; m < neighbors.size(); ++m) {
+      const int j = neighbors[m];
+      const std::int64_t k = first + static_cast<std::int64_t>(m);
+      const Vec3 d = p.position[j] - xi;
+      const double sum_r = ri + p.radius[j];
+      const double dist2 = d.squaredNorm();
+      const bool same_body = body_i >= 0 && body_i == p.body[j];
+      if (dist2 >= sum_r * sum_r || same_body) {
+        if (h.touching[k]) {
+          if (!same_body)
+            hooks.on_open(h, k, i, j, pair_coefficients(material_i, p.material[j]),
+                          contact::reduced_radius(ri, p.radius[j]));
+          h.clear(k);
         }
-        const double inv_dist = 1.0 / std::sqrt(dist2);
-        const double dist = dist2 * inv_dist;
-        const Vec3 normal = d * inv_dist;
-        const double overlap = sum_r - dist;
-        const double r_eff = contact::reduced_radius(ri, p.radius[j]);
-        const contact::PairCoefficients& c = pair_coefficients(material_i, p.material[j]);
-        const contact::ContactForce f_c = contact::pair_contact<Law>(
-            c, normal, overlap, ri, p.radius[j], p.velocity[i], p.velocity[j],
-            p.angular_velocity[i], p.angular_velocity[j], damping[k], r_eff, dt_, h.shear[k]);
-        h.touching[k] = 1;
-        h.contact_time[k] += dt_;
-        // A bridge pulls i towards j (the normal points from i to j).
-        const Vec3 f = f_c.force_on_i + hooks.on_contact(h, k, i, j, overlap, c, r_eff) * normal;
-        force[i] += f;
-        force[j] -= f;
-        torque[i] += f_c.torque_on_i;
-        torque[j] += f_c.torque_on_j;
+        continue;
       }
+      const double inv_dist = 1.0 / std::sqrt(dist2);
+      const double dist = dist2 * inv_dist;
+      const Vec3 normal = d * inv_dist;
+      const double overlap = sum_r - dist;
+      const double r_eff = contact::reduced_radius(ri, p.radius[j]);
+      const contact::PairCoefficients& c = pair_coefficients(material_i, p.material[j]);
+      const contact::ContactForce f_c = contact::pair_contact<Law>(
+          c, normal, overlap, ri, p.radius[j], p.velocity[i], p.velocity[j], p.angular_velocity[i],
+          p.angular_velocity[j], damping[k], r_eff, dt_, h.shear[k]);
+      h.touching[k] = 1;
+      h.contact_time[k] += dt_;
+      // A bridge pulls i towards j (the normal points from i to j).
+      const Vec3 f = f_c.force_on_i + hooks.on_contact(h, k, i, j, overlap, c, r_eff) * normal;
+      force[i] += f;
+      force[j] -= f;
+      torque[i] += f_c.torque_on_i;
+      torque[j] += f_c.torque_on_j;
     }
   }
+}
+
+template <typename Hooks>
+void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks,
+                               Vec3* force, Vec3* torque, PairBatch& b) {
+  auto& p = s.particles;
+  const auto& list = s.neighbors;
+  auto& h = s.pairs;
+  const double* damping = pair_damping_.data();
+  const contact::PairCoefficients& c = *uniform_;
+  // What the list asks of the step, in list order: a touching pair (its slot in the batch) or
+  // a pair that opened (slot −1). Handled in that order, so the forces and the hooks' events
+  // come out exactly as from the one-by-one loop.
+  struct Pending {
+    std::int64_t k;
+    int i, j, slot;
+  };
+  constexpr int kMaxPending = 2 * PairBatch::kCapacity;
+  Pending pending[kMaxPending];
+  int n_pending = 0, n_batch = 0;
+  auto flush = [&] {
+    batch_kernel_(law_, c, b, n_batch, dt_);
+    for (int q = 0; q < n_pending; ++q) {
+      const Pending& e = pending[q];
+      if (e.slot < 0) {
+        hooks.on_open(h, e.k, e.i, e.j, c, contact::reduced_radius(p.radius[e.i], p.radius[e.j]));
+        h.clear(e.k);
+        continue;
+      }
+      const int t = e.slot;
+      h.shear[e.k] = Vec3(b.sx[t], b.sy[t], b.sz[t]);
+      h.touching[e.k] = 1;
+      h.contact_time[e.k] += dt_;
+      const Vec3 normal(b.nx[t], b.ny[t], b.nz[t]);
+      const Vec3 f = Vec3(b.fx[t], b.fy[t], b.fz[t]) +
+                     hooks.on_contact(h, e.k, e.i, e.j, b.overlap[t], c, b.r_eff[t]) * normal;
+      force[e.i] += f;
+      force[e.j] -= f;
+      torque[e.i] += Vec3(b.t_ix[t], b.t_iy[t], b.t_iz[t]);
+      torque[e.j] += Vec3(b.t_jx[t], b.t_jy[t], b.t_jz[t]);
+    }
+    n_pending = n_batch = 0;
+  };
+  for (int i = range.begin; i < range.end; ++i) {
+    const Vec3 xi = p.position[i];
+    const double ri = p.radius[i];
+    const int body_i = p.body[i];
+    const Vec3 vi = p.velocity[i];
+    const Vec3 wi = p.angular_velocity[i];
+    const auto neighbors = list.neighbors_of(i);
+    const std::int64_t first = list.offset(i);
+    for (std::size_t m = 0; m < neighbors.size(); ++m) {
+      const int j = neighbors[m];
+      const std::int64_t k = first + static_cast<std::int64_t>(m);
+      const Vec3 d = p.position[j] - xi;
+      const double sum_r = ri + p.radius[j];
+      const bool same_body = body_i >= 0 && body_i == p.body[j];
+      if (d.squaredNorm() >= sum_r * sum_r || same_body) {
+        if (!h.touching[k]) continue;
+        if (same_body) {
+          h.clear(k);  // no event: the pair is inside one agglomerate
+          continue;
+        }
+        pending[n_pending++] = {k, i, j, -1};
+      } else {
+        const int t = n_batch++;
+        b.dx[t] = d[0];
+        b.dy[t] = d[1];
+        b.dz[t] = d[2];
+        b.sum_r[t] = sum_r;
+        b.r_i[t] = ri;
+        b.r_j[t] = p.radius[j];
+        b.v_ix[t] = vi[0];
+        b.v_iy[t] = vi[1];
+        b.v_iz[t] = vi[2];
+        const Vec3& vj = p.velocity[j];
+        b.v_jx[t] = vj[0];
+        b.v_jy[t] = vj[1];
+        b.v_jz[t] = vj[2];
+        b.w_ix[t] = wi[0];
+        b.w_iy[t] = wi[1];
+        b.w_iz[t] = wi[2];
+        const Vec3& wj = p.angular_velocity[j];
+        b.w_jx[t] = wj[0];
+        b.w_jy[t] = wj[1];
+        b.w_jz[t] = wj[2];
+        b.damping[t] = damping[k];
+        const Vec3& shear = h.shear[k];
+        b.sx[t] = shear[0];
+        b.sy[t] = shear[1];
+        b.sz[t] = shear[2];
+        pending[n_pending++] = {k, i, j, t};
+      }
+      if (n_batch == PairBatch::kCapacity || n_pending == kMaxPending) flush();
+    }
+  }
+  if (n_pending > 0) flush();
 }
 
 template <typename Law>

@@ -23,6 +23,7 @@
 #include "hotbed/params/case_params.h"
 #include "hotbed/sim/bridge_contacts.h"
 #include "hotbed/sim/contact_hooks.h"
+#include "hotbed/sim/pair_batch.h"
 #include "hotbed/sim/simulation_state.h"
 
 namespace hotbed::sim {
@@ -59,9 +60,16 @@ class DemStepper {
   std::vector<double> bridge_cohesion(const SimulationState& s) const;
 
   double time_step() const { return dt_; }
+  /// The instruction set of the batched contact kernel (pair_batch.h).
+  Isa isa() const { return isa_; }
   int threads() const { return threads_; }
 
  private:
+  // The half list cut into one range of spheres per thread, with equal numbers of entries.
+  struct ForceRange {
+    int begin = 0, end = 0;  ///< spheres i of the range
+    int j_end = 0;           ///< one past the highest sphere the range writes to
+  };
   /// Half kick and drift of every sphere and body; true when the Verlet list needs a rebuild.
   bool integrate_first_half(SimulationState& s);
   /// Sorts the spheres spatially, then rebuilds the list and carries the pair history over.
@@ -76,9 +84,18 @@ class DemStepper {
   /// `bridging`, grows and judges the bridges: it picks the hook set of contact_hooks.h.
   template <typename Law>
   void compute_pair_forces(SimulationState& s, bool advance, bool bridging);
-  /// The half-list loop over every range, with one hook set per range.
+  /// The half-list loop over every range, with one hook set per range: batched (pair_batch.h)
+  /// when one material pair serves every contact, else one contact at a time.
   template <typename Law, typename MakeHooks>
   void pair_loop(SimulationState& s, MakeHooks make_hooks);
+  /// One range's contacts one at a time, any number of materials.
+  template <typename Law, typename Hooks>
+  void range_one_by_one(SimulationState& s, const ForceRange& range, Hooks& hooks, Vec3* force,
+                        Vec3* torque);
+  /// One range's contacts in batches of the uniform material pair.
+  template <typename Hooks>
+  void range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks, Vec3* force,
+                     Vec3* torque, PairBatch& batch);
   /// Hands the step's judged contacts to the state and merges the sintered pairs.
   Status finish_bridges(SimulationState& s);
   /// Sums the thread buffers, adds walls, gravity and `forcing`, and with `kick` the second
@@ -99,6 +116,7 @@ class DemStepper {
   }
 
   contact::LawChoice law_;
+  Isa isa_;
   contact::CoefficientTable coefficients_;
   const contact::PairCoefficients* uniform_ = nullptr;  ///< the only pair of a one-material case
   BridgeContacts bridges_;
@@ -108,11 +126,6 @@ class DemStepper {
   Vec3 box_lo_, box_hi_;
   int threads_;   ///< requested
   int team_ = 1;  ///< used for the current particle count
-  // The half list cut into one range of spheres per thread, with equal numbers of entries.
-  struct ForceRange {
-    int begin = 0, end = 0;  ///< spheres i of the range
-    int j_end = 0;           ///< one past the highest sphere the range writes to
-  };
   void update_ranges(const neighbor::VerletList& list);
   std::vector<ForceRange> ranges_;
   std::int64_t ranges_list_builds_ = -1, ranges_entries_ = -1;
@@ -123,6 +136,8 @@ class DemStepper {
   // What each range saw this step: contacts that ended (their duration [s]), bridges judged,
   // pairs to sinter; handed to the state in range order (deterministic).
   std::vector<ContactEvents> events_;
+  std::vector<PairBatch> batches_;    ///< one per range
+  PairBatchKernel batch_kernel_;      ///< for the ISA chosen at construction
   std::vector<double> pair_damping_;  ///< per list entry
   std::vector<double> wall_damping_;  ///< per sphere
   std::int64_t damping_list_builds_ = -1;

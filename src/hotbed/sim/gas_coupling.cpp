@@ -52,30 +52,40 @@ Status GasCoupling::gas_step(SimulationState& s, bool first) {
     }
   }
   const gas::MomentumExchange exchange = drag_.exchange(s.particles, first ? 0.0 : cfd_dt_);
+  coupling_seconds_ += timer.seconds();
+  timer.reset();
   // The heat the spheres took since the last freeze (none before the first).
   const std::vector<double> uptake =
       heat_ ? heat_->heat_uptake(s.particles, cfd_dt_) : std::vector<double>{};
-  coupling_seconds_ += timer.seconds();
+  heat_seconds_ += timer.seconds();
   timer.reset();
   Status solved = solver_.step(s.gas, exchange, cfd_dt_);
-  if (solved.ok() && energy_) solved = energy_->step(s.gas, uptake, cfd_dt_);
   gas_seconds_ += timer.seconds();
+  timer.reset();
+  if (solved.ok() && energy_) solved = energy_->step(s.gas, uptake, cfd_dt_);
+  heat_seconds_ += timer.seconds();
   timer.reset();
   if (Status st = solved; !st.ok()) {
     return Error{"gas step at t = " + std::to_string(s.time) + " s: " + st.error().message,
                  st.error().fields};
   }
   drag_.freeze(s.gas, s.particles);
-  if (heat_) heat_->freeze(s.gas, s.particles);  // after the drag's: it uses the frozen U
   coupling_seconds_ += timer.seconds();
+  timer.reset();
+  if (heat_) heat_->freeze(s.gas, s.particles);  // after the drag's: it uses the frozen U
+  heat_seconds_ += timer.seconds();
   return {};
 }
 
 void GasCoupling::add_forces(particles::ParticleStore& p) {
   WallTimer timer;
   drag_.add_drag(p, dem_dt_);
-  if (heat_) heat_->add_heat(p, dem_dt_);
   coupling_seconds_ += timer.seconds();
+  if (heat_) {
+    timer.reset();
+    heat_->add_heat(p, dem_dt_);
+    heat_seconds_ += timer.seconds();
+  }
 }
 
 }  // namespace hotbed::sim

@@ -45,6 +45,8 @@ class GasCoupling : public ParticleForcing {
   /// and adding the drag, the exchange); the rest of a run's time is DEM and output.
   double gas_seconds() const { return gas_seconds_; }
   double coupling_seconds() const { return coupling_seconds_; }
+  /// Wall-clock seconds in the gas energy solve and the gas–particle heat exchange.
+  double heat_seconds() const { return heat_seconds_; }
 
   /// With energy: the gas energy ledger since the run began (restored from the state's copy).
   bool has_energy() const { return energy_.has_value(); }
@@ -68,6 +70,7 @@ class GasCoupling : public ParticleForcing {
   double dem_dt_;
   double gas_seconds_ = 0.0;
   double coupling_seconds_ = 0.0;
+  double heat_seconds_ = 0.0;
 };
 
 }  // namespace hotbed::sim

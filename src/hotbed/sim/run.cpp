@@ -149,6 +149,7 @@ class Runner {
   std::optional<GasCoupling> gas_;
   std::optional<io::ResultsWriter> results_;
   WallTimer timer_;
+  double output_seconds_ = 0.0;  ///< in statistics frames, snapshots and checkpoints
   std::int64_t start_step_ = 0;
   std::int64_t last_frame_step_ = -1;
 };
@@ -395,14 +396,18 @@ Result<RunSummary> Runner::execute(std::stop_token stop) {
     }
     if (Status s = advance(); !s.ok()) return s.error();
     const std::int64_t step = state_.step;
+    WallTimer output;
     if (Schedule::due(step, schedule_.stats_every))
       if (Status s = emit_frame(); !s.ok()) return s.error();
     if (Schedule::due(step, schedule_.snapshot_every))
       if (Status s = write_snapshot(); !s.ok()) return s.error();
     if (Schedule::due(step, schedule_.checkpoint_every) && step < schedule_.total_steps)
       if (Status s = checkpoint(); !s.ok()) return s.error();
+    output_seconds_ += output.seconds();
   }
+  WallTimer output;
   if (Status s = finish(status); !s.ok()) return s.error();
+  output_seconds_ += output.seconds();
   RunSummary summary;
   summary.status = status;
   summary.steps = state_.step;
@@ -413,7 +418,9 @@ Result<RunSummary> Runner::execute(std::stop_token stop) {
   if (gas_) {
     summary.gas_seconds = gas_->gas_seconds();
     summary.coupling_seconds = gas_->coupling_seconds();
+    summary.heat_seconds = gas_->heat_seconds();
   }
+  summary.output_seconds = output_seconds_;
   return summary;
 }
 

@@ -60,6 +60,8 @@ struct RunSummary {
   std::int64_t particle_steps = 0;  ///< particles × steps done by this call
   double gas_seconds = 0.0;         ///< of wall_seconds, in the gas solve
   double coupling_seconds = 0.0;    ///< of wall_seconds, in the coupling (voidage, drag)
+  double heat_seconds = 0.0;    ///< of wall_seconds, in the gas energy solve and the heat exchange
+  double output_seconds = 0.0;  ///< of wall_seconds, in statistics, snapshots and checkpoints
 };
 
 /// Runs a validated case to its end, or until `stop` is requested (then it checkpoints and
