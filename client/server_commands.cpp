@@ -577,7 +577,7 @@ void add_server_commands(CLI::App& app, int& exit_code) {
           static_cast<long long>(e.particles()), static_cast<long long>(e.dem_steps()),
           static_cast<double>(e.particle_steps()),
           format_duration(e.wall_seconds_estimate()).c_str(), e.throughput_particle_steps_per_s(),
-          e.throughput_measured() ? " (measured)" : " (built-in figure)");
+          (" (" + e.estimate_basis() + ")").c_str());
     }
     exit_code = response.violations().empty() ? 0 : 1;
   });

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -20,11 +21,14 @@
 #include "server/service/simulation_service.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
+#include "server/worker/cost_calibration.h"
 #include "server/worker/worker_pool.h"
 
 namespace {
 
 using namespace hotbed::server;
+namespace params = hotbed::params;
+namespace sim = hotbed::sim;
 
 constexpr const char* kServiceName = "hotbed.v1.SimulationService";
 
@@ -56,6 +60,13 @@ class Workers {
     WorkerOptions options;
     options.total_threads = flags.threads;
     options.max_concurrent = flags.max_concurrent;
+    // The cost model gets the threads each job will run with, as the pool computes them.
+    const int per_job =
+        std::max(1, sim::resolve_threads(flags.threads) / std::max(1, flags.max_concurrent));
+    costs_ = std::make_unique<CostCalibration>(flags.data, per_job);
+    options.on_completed = [this](const params::CaseParams& p, const sim::RunSummary& s) {
+      costs_->job_completed(p, s);
+    };
     pool_ = std::make_unique<WorkerPool>(store, hub, cancels, options);
     pool_->start();
     spdlog::info("event=workers_started workers={} threads_per_job={}", pool_->workers(),
@@ -68,10 +79,16 @@ class Workers {
   /// Measured throughput [particle-steps/s] (ServiceOptions::throughput).
   double throughput() const { return pool_->particle_steps_per_second(); }
 
+  /// The cost model's estimate of a case [s] (ServiceOptions::wall_estimate).
+  std::optional<double> wall_estimate(const params::CaseParams& p, std::int64_t particles) const {
+    return costs_->estimate(p, particles);
+  }
+
   /// Stops the workers; running jobs checkpoint and stay RUNNING, to resume at the next start.
   void stop() { pool_->stop(true); }
 
  private:
+  std::unique_ptr<CostCalibration> costs_;  // before the pool: its jobs report to it
   std::unique_ptr<WorkerPool> pool_;
 };
 
@@ -144,6 +161,9 @@ int serve(const Flags& flags) {
       std::chrono::milliseconds(static_cast<std::int64_t>(flags.heartbeat_s * 1000.0));
   options.on_submit = [&workers] { workers.notify(); };
   options.throughput = [&workers] { return workers.throughput(); };
+  options.wall_estimate = [&workers](const params::CaseParams& p, std::int64_t particles) {
+    return workers.wall_estimate(p, particles);
+  };
   SimulationService service(store, hub, &cancels, std::move(auth), std::move(options));
 
   grpc::EnableDefaultHealthCheckService(true);

@@ -11,8 +11,10 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
+#include "hotbed/params/case_params.h"
 #include "server/queue/cancel_registry.h"
 #include "server/service/case_check.h"
 #include "server/service/task_runner.h"
@@ -38,6 +40,9 @@ struct ServiceOptions {
   std::function<void()> on_submit;
   /// The measured throughput of one worker [particle-steps/s]; empty or <= 0: none yet.
   std::function<double()> throughput;
+  /// The cost model's wall-time estimate [s] of a valid case with this many spheres on one
+  /// worker (worker/cost_calibration.h); empty, or returning nothing: not calibrated yet.
+  std::function<std::optional<double>(const params::CaseParams&, std::int64_t)> wall_estimate;
 };
 
 class WatchReactor;

@@ -461,6 +461,16 @@ grpc::Status SimulationService::validate(const v1::ValidateCaseRequest& request,
     e->set_wall_seconds_estimate(c.wall_seconds_estimate);
     e->set_throughput_particle_steps_per_s(c.throughput_particle_steps_per_s);
     e->set_throughput_measured(c.throughput_measured);
+    e->set_estimate_basis(c.throughput_measured ? "measured throughput" : "built-in figure");
+    if (ctx_.options.wall_estimate) {
+      if (const auto seconds = ctx_.options.wall_estimate(check.params, c.particles);
+          seconds && *seconds > 0.0) {
+        e->set_wall_seconds_estimate(*seconds);
+        e->set_throughput_particle_steps_per_s(static_cast<double>(c.particle_steps) / *seconds);
+        e->set_throughput_measured(true);
+        e->set_estimate_basis("cost model");
+      }
+    }
     e->set_particles(c.particles);
     e->set_cells(c.cells);
     e->set_output_bytes(c.output_bytes);

@@ -418,6 +418,7 @@ void WorkerPool::run_job(const JobRecord& job) {
   if (summary->status == sim::RunStatus::kCompleted) {
     if (summary->wall_seconds > 0.0 && summary->particle_steps > 0)
       record_throughput(static_cast<double>(summary->particle_steps) / summary->wall_seconds);
+    if (!restart && options_.on_completed) options_.on_completed(*params, *summary);
     finish(JobState::kSucceeded, "finished at " + where);
     return;
   }

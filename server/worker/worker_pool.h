@@ -14,6 +14,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -21,6 +22,8 @@
 #include <thread>
 #include <vector>
 
+#include "hotbed/params/case_params.h"
+#include "hotbed/sim/run.h"
 #include "server/queue/cancel_registry.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
@@ -35,6 +38,9 @@ struct WorkerOptions {
   std::optional<double> checkpoint_interval_override;
   /// How often an idle worker looks at the queue when notify() is not called.
   std::chrono::milliseconds poll_interval{250};
+  /// Called on the worker thread when a job ran from its start to its end (not a resumed one),
+  /// e.g. to refine the cost model (cost_calibration.h).
+  std::function<void(const params::CaseParams&, const sim::RunSummary&)> on_completed;
 };
 
 /// max_concurrent worker threads sharing one JobStore, StreamHub and CancelRegistry. Thread-safe.
