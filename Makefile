@@ -26,8 +26,14 @@ test-slow: build
 demo: build
 	@deploy/demo.sh $(BUILD) $(OUT)
 
+# Every figure of docs/performance.md (about 50 minutes on two cores).
 bench: build
-	@bench/dem_reference.sh --threads $(JOBS)
+	@for p in lammps liggghts; do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | \
+	  grep -q "install ok installed" || DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$p; done
+	@bench/side_by_side.sh 3
+	@bench/coupled_reference.sh 0.05 3 1 2
+	@bench/growth.sh 3 1 2
+	@bench/cost_estimate.sh 2
 
 SOURCES = $(shell git ls-files '*.cpp' '*.h' 2>/dev/null)
 

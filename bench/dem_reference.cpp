@@ -1,7 +1,7 @@
 // DEM throughput on the peers' reference bed (shared/bench/README.md): 5000 spheres read from
 // a LAMMPS data file, kn = 800 N/m, e = 0.9, μ = 0.3, kt = 2/7 kn, no tangential dashpot,
-// dt = 5e-7 s, five walls, gravity, skin 1e-4 m. Times the stepping loop only (as LAMMPS'
-// "Loop time") and prints: hotbed <phase> <threads> <particle_steps_per_s>
+// dt = 5e-7 s, five walls, gravity, skin 1e-4 m; the bed is the data file's box. Times the stepping
+// loop only (as LAMMPS' "Loop time") and prints: hotbed <phase> <threads> <particle_steps_per_s>
 // plus, on stderr, neighbour builds and contacts per particle for comparison with the peers,
 // and a digest of the final positions and velocities (equal digests: bit-identical runs).
 //
@@ -16,6 +16,7 @@
 #include "hotbed/core/sha256.h"
 #include "hotbed/core/timer.h"
 #include "hotbed/particles/insertion.h"
+#include "hotbed/particles/particle_file.h"
 #include "hotbed/sim/dem_stepper.h"
 #include "hotbed/sim/run.h"
 #include "hotbed/stats/frame_stats.h"
@@ -39,6 +40,18 @@ std::string state_digest(const sim::SimulationState& s) {
   return hash.hex().substr(0, 16);
 }
 
+// The process's peak resident memory [bytes] (VmHWM), for the memory per sphere.
+long long peak_rss_bytes() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return -1;
+  char line[256];
+  long long kib = -1;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "VmHWM: %lld kB", &kib) == 1) break;
+  std::fclose(f);
+  return kib < 0 ? -1 : kib * 1024;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,6 +68,12 @@ int main(int argc, char** argv) {
   p.contact.tangential_damping_ratio = 0.0;
   p.insertion.kind = params::InsertionKind::kFile;
   p.insertion.file = argv[2];
+  // The bed is the data file's box (the growth benchmark widens it); the walls sit on it.
+  if (auto file = particles::read_particle_file(p.insertion.file); file && file->box_high) {
+    p.geometry.width = file->box_high->x();
+    p.geometry.thickness = file->box_high->y();
+    p.geometry.height = file->box_high->z();
+  }
   sim::SimulationState s(Vec3::Zero(),
                          Vec3(p.geometry.width, p.geometry.thickness, p.geometry.height),
                          p.numerics.neighbor_skin);
@@ -71,11 +90,11 @@ int main(int argc, char** argv) {
   const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.wall_touching, 2);
   const double n = static_cast<double>(s.particles.size());
   std::printf("hotbed %s %d %.0f\n", phase.c_str(), threads, n * steps / seconds);
-  std::fprintf(stderr,
-               "# hotbed %s threads=%d loop=%.3fs builds=%lld contacts/particle=%.3f "
-               "wall contacts/particle=%.3f state=%s\n",
-               phase.c_str(), threads, seconds,
-               static_cast<long long>(s.neighbors.builds() - builds_before),
-               2.0 * frame.contacts / n, frame.wall_contacts / n, state_digest(s).c_str());
+  std::fprintf(
+      stderr,
+      "# hotbed %s threads=%d loop=%.3fs builds=%lld contacts/particle=%.3f "
+      "wall contacts/particle=%.3f peak_rss=%lld state=%s\n",
+      phase.c_str(), threads, seconds, static_cast<long long>(s.neighbors.builds() - builds_before),
+      2.0 * frame.contacts / n, frame.wall_contacts / n, peak_rss_bytes(), state_digest(s).c_str());
   return 0;
 }

@@ -86,3 +86,15 @@ if(TARGET hotbed_python_stubs)
     LABELS service TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${HOTBED_PYTHON_DIR}")
 endif()
+
+# The per-ISA kernel objects export only their namespaced entry point (a leaked inline
+# function with wide instructions would break the binary on older CPUs).
+set(isa_objects "")
+foreach(isa baseline avx2 avx512)
+  if(TARGET hotbed_pair_batch_${isa})
+    list(APPEND isa_objects $<TARGET_OBJECTS:hotbed_pair_batch_${isa}>)
+  endif()
+endforeach()
+add_test(NAME unit.isa_objects_are_self_contained
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/isa_objects_are_self_contained.sh ${isa_objects})
+set_tests_properties(unit.isa_objects_are_self_contained PROPERTIES LABELS unit)

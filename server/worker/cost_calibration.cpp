@@ -32,12 +32,13 @@ CostCalibration::CostCalibration(fs::path data_dir, int threads_per_job)
     spdlog::info("event=cost_model_stale file={} reason=\"{}\"", file_.string(),
                  loaded.error().message);
   }
-  calibration_ = std::jthread([this] { calibrate_and_store(); });
+  calibration_ = std::jthread([this](std::stop_token stop) { calibrate_and_store(stop); });
 }
 
-CostCalibration::~CostCalibration() = default;  // the jthread joins
+// The jthread asks a running calibration to stop, then joins it: a shutdown does not wait.
+CostCalibration::~CostCalibration() = default;
 
-void CostCalibration::calibrate_and_store() {
+void CostCalibration::calibrate_and_store(std::stop_token stop) {
   // Below the jobs' priority: a job submitted meanwhile should not wait for the calibration.
   setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
   sim::CostModel model;
@@ -45,9 +46,10 @@ void CostCalibration::calibrate_and_store() {
   const int team = sim::DemStepper::threads_for(2000, threads_per_job_);
   for (int t : {1, team}) {
     if (!model.rates.empty() && model.rates.back().team == t) continue;
-    auto rates = sim::calibrate(t, scratch_.string());
+    auto rates = sim::calibrate(t, scratch_.string(), stop);
     if (!rates) {
-      spdlog::warn("event=calibration_failed error=\"{}\"", rates.error().to_string());
+      if (!stop.stop_requested())  // a shutdown during the calibration is no failure
+        spdlog::warn("event=calibration_failed error=\"{}\"", rates.error().to_string());
       return;
     }
     model.rates.push_back(*rates);

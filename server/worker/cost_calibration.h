@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <thread>
 
 #include "hotbed/params/case_params.h"
@@ -37,7 +38,7 @@ class CostCalibration {
   std::optional<sim::CostModel> model() const;
 
  private:
-  void calibrate_and_store();
+  void calibrate_and_store(std::stop_token stop);
   void store_locked() const;
 
   std::filesystem::path file_;

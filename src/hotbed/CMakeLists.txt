@@ -43,6 +43,13 @@ hotbed_module(stats DEPS hotbed_particles hotbed_contact hotbed_bodies hotbed_ga
 hotbed_module(sim DEPS hotbed_io hotbed_stats hotbed_gas hotbed_coupling hotbed_bridges hotbed_energy hotbed_params hotbed_particles hotbed_neighbor hotbed_contact
                        hotbed_bodies hotbed_io spdlog::spdlog)
 
+# The cost model's calibration bed (sim/cost_model.h), embedded in the engine.
+set(calibration_bed_csv ${PROJECT_SOURCE_DIR}/cases/calibration/packed_2000.csv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${calibration_bed_csv})
+file(READ ${calibration_bed_csv} calibration_bed)
+configure_file(sim/calibration_bed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/calibration_bed.cpp @ONLY)
+target_sources(hotbed_sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/calibration_bed.cpp)
+
 # The batched contact kernel (sim/pair_batch.h), built once per instruction set and chosen at
 # run time: the same binary runs on any x86-64 and uses AVX2 or AVX-512 where the CPU has them.
 # HOTBED_ISA forces one (a CPU without it then cannot run the binary).

@@ -4,8 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
+#include "hotbed/particles/insertion.h"
 #include "hotbed/sim/cost_model.h"
+#include "hotbed/sim/dem_stepper.h"
+#include "hotbed/sim/simulation_state.h"
+#include "hotbed/stats/frame_stats.h"
 
 using namespace hotbed;
 using namespace hotbed::sim;
@@ -86,6 +91,30 @@ TEST(CostModel, StoredTextRoundTripsAndNamesItsMachine) {
   EXPECT_NE(other.error().message.find("another machine"), std::string::npos);
   EXPECT_FALSE(parse_cost_model(text + "rate 1 -1 2\n", "host / cpu / 2 cores"));
   EXPECT_FALSE(parse_cost_model(text + "speed 3\n", "host / cpu / 2 cores"));
+}
+
+TEST(CostModel, CalibrationBedIsPackedLikeThePapersBed) {
+  // Contacts per sphere near those of the settled paper bed (3.5 sphere and 0.95 wall contacts;
+  // the 30 mm bed has 3.1, its side walls taking a larger share): the calibration must time the
+  // work of a packed bed, not of a loose fill (under 0.1 contacts per sphere).
+  const auto bed = std::filesystem::temp_directory_path() / "hotbed_calibration_bed.csv";
+  {
+    std::ofstream out(bed);
+    out << calibration_bed_csv();
+  }
+  const params::CaseParams p = calibration_case(false, bed.string());
+  auto s =
+      SimulationState(Vec3::Zero(), Vec3(p.geometry.width, p.geometry.thickness, p.geometry.height),
+                      p.numerics.neighbor_skin);
+  ASSERT_TRUE(particles::insert_particles(p, s.particles, "").ok());
+  DemStepper stepper(p, 1);
+  stepper.prepare(s);
+  for (int k = 0; k < 100; ++k) stepper.step(s);
+  const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.wall_touching, 2);
+  const double n = static_cast<double>(s.particles.size());
+  EXPECT_EQ(n, 2000);
+  EXPECT_NEAR(2.0 * frame.contacts / n, 3.1, 0.3);
+  EXPECT_NEAR(frame.wall_contacts / n, 0.95, 0.1);
 }
 
 TEST(CostModel, CalibrationMeasuresThisMachine) {

@@ -17,36 +17,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The calibration bed: a checkerboard of 1.0 and 0.8 mm spheres (the paper's sizes) on a square
-// lattice of pitch 0.9 mm, each pair of neighbours touching with 1 µm overlap, y jittered so
-// that the spheres lean on the front or the back plate as in a settled bed. 40 × 50 spheres:
-// about 2 contacts per sphere in the half list and one wall contact, like the paper's packed
-// bed (1.76 and 0.95).
-constexpr int kColumns = 40, kRows = 50;
-constexpr double kPitch = 0.9e-3 - 1e-6;
-constexpr double kDemSeconds = 0.004, kFullSeconds = 0.006, kTimeStep = 1e-6;
+// Each calibration run: 10,000 steps of 1 µs, long enough that the first list build and the
+// allocations are a small part of the time.
+constexpr double kDemSeconds = 0.01, kFullSeconds = 0.01, kTimeStep = 1e-6;
 
-params::CaseParams calibration_case(bool full) {
+}  // namespace
+
+params::CaseParams calibration_case(bool full, const std::string& bed_csv) {
   params::CaseParams p;
   p.name = full ? "calibration (gas, heat, bridges)" : "calibration (DEM)";
-  p.geometry.width = kColumns * kPitch + 0.9e-3;
-  p.geometry.height = 0.12;
-  p.insertion.kind = params::InsertionKind::kExplicit;
-  for (int row = 0; row < kRows; ++row)
-    for (int col = 0; col < kColumns; ++col) {
-      params::ExplicitParticle e;
-      const bool large = (row + col) % 2 == 0;
-      e.diameter = large ? 1.0e-3 : 0.8e-3;
-      const double jitter = ((row * 7 + col * 3) % 5 - 2) * 0.02e-3;
-      e.position =
-          Vec3(0.9e-3 + col * kPitch, 0.5e-3 + (large ? 0.0 : jitter), 0.5e-3 + row * kPitch);
-      e.temperature = 368.15;
-      p.insertion.particles.push_back(e);
-    }
+  p.geometry.width = 0.03;
+  p.geometry.height = 0.09;
+  p.insertion.kind = params::InsertionKind::kFile;
+  p.insertion.file = bed_csv;
   p.settling.enabled = false;
   p.gas.enabled = p.energy.enabled = p.bridges.enabled = full;
-  p.gas.cells_x = 9;
-  p.gas.cells_z = 40;
+  p.gas.cells_x = 10;
+  p.gas.cells_z = 30;
   p.gas.inlet_superficial_velocity = 0.9;
   p.gas.inlet_temperature = 403.15;
   p.numerics.dem_time_step = kTimeStep;
@@ -58,10 +45,12 @@ params::CaseParams calibration_case(bool full) {
   return p;
 }
 
+namespace {
+
 struct Quiet : Observer {};
 
-Result<double> seconds_per_particle_step(const params::CaseParams& p, int team,
-                                         const fs::path& dir) {
+Result<double> seconds_per_particle_step(const params::CaseParams& p, int team, const fs::path& dir,
+                                         std::stop_token stop) {
   std::error_code ec;
   fs::remove_all(dir, ec);
   fs::create_directories(dir, ec);
@@ -70,9 +59,10 @@ Result<double> seconds_per_particle_step(const params::CaseParams& p, int team,
   options.output_dir = dir;
   options.threads = team;
   Quiet quiet;
-  auto summary = run(p, options, quiet);
+  auto summary = run(p, options, quiet, stop);
   fs::remove_all(dir, ec);
   if (!summary) return Error{"calibration run failed: " + summary.error().to_string()};
+  if (summary->status == RunStatus::kStopped) return Error{"calibration stopped"};
   if (summary->particle_steps <= 0 || !(summary->wall_seconds > 0.0))
     return Error{"calibration run measured nothing"};
   return summary->wall_seconds / static_cast<double>(summary->particle_steps);
@@ -116,14 +106,25 @@ double estimate_seconds(const CostModel& model, const CaseWork& work) {
           static_cast<double>(work.full_particle_steps) * r.full_seconds_per_step);
 }
 
-Result<CostRates> calibrate(int team, const std::string& scratch_dir) {
+Result<CostRates> calibrate(int team, const std::string& scratch_dir, std::stop_token stop) {
   CostRates r;
   r.team = team;
   const fs::path dir(scratch_dir);
-  auto dem = seconds_per_particle_step(calibration_case(false), team, dir / "dem");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path bed = dir / "calibration_bed.csv";
+  {
+    std::ofstream out(bed, std::ios::trunc);
+    out << calibration_bed_csv();
+    if (!out) return Error{"calibration: cannot write " + bed.string()};
+  }
+  auto dem =
+      seconds_per_particle_step(calibration_case(false, bed.string()), team, dir / "dem", stop);
   if (!dem) return dem.error();
-  auto full = seconds_per_particle_step(calibration_case(true), team, dir / "full");
+  auto full =
+      seconds_per_particle_step(calibration_case(true, bed.string()), team, dir / "full", stop);
   if (!full) return full.error();
+  fs::remove(bed, ec);
   r.dem_seconds_per_step = *dem;
   r.full_seconds_per_step = *full;
   return r;

@@ -6,7 +6,7 @@
 //        + C_full(T) · (particle-steps with the gas on: drag, and heat and bridges if on)
 //
 // C [s per particle-step] for the DEM team size T the engine will use (DemStepper::threads_for),
-// measured by calibrate() on a packed bed of the paper's spheres (2000 of them, so that two
+// measured by calibrate() on a settled bed of the paper's spheres (2000 of them, so that two
 // threads share the work as in the paper's bed): C_dem with gas, heat and bridges off, C_full
 // with all three on, fluidized at 0.9 m/s. The gas solve itself is a per-CFD-step cost below
 // 2 % of a step for the paper's grid and is folded into C_full. Teams of other sizes
@@ -14,7 +14,9 @@
 // estimated wall time over finished jobs (an exponential average), applied to every estimate.
 
 #include <cstdint>
+#include <stop_token>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hotbed/core/error.h"
@@ -51,9 +53,18 @@ CaseWork case_work(const params::CaseParams& p, std::int64_t particles, int thre
 /// Estimated wall seconds of the work under the model (correction applied).
 double estimate_seconds(const CostModel& model, const CaseWork& work);
 
+/// The calibration bed: 2000 spheres of the paper's sizes (1000 of 1.0 mm, 1000 of 0.8 mm)
+/// settled 0.4 s in a 30 × 1 × 90 mm bed, as a particle CSV (cases/calibration/, embedded).
+std::string_view calibration_bed_csv();
+
+/// The calibration case on the bed stored at `bed_csv`: DEM only (`full` false), or with gas,
+/// heat and bridges on, the gas at 0.9 m/s (about twice the bed's Umf) and 130 °C.
+params::CaseParams calibration_case(bool full, const std::string& bed_csv);
+
 /// The calibration bed at team size `team`: C_dem and C_full measured by running the engine in
-/// `scratch_dir` (created and emptied), about a second each on this machine.
-Result<CostRates> calibrate(int team, const std::string& scratch_dir);
+/// `scratch_dir` (created and emptied), a few seconds on this machine; an Error when `stop` is
+/// requested meanwhile.
+Result<CostRates> calibrate(int team, const std::string& scratch_dir, std::stop_token stop = {});
 
 /// Folds one finished job (its estimated and measured wall seconds) into model.correction.
 void refine(CostModel& model, double estimated_seconds, double measured_seconds);

@@ -24,6 +24,15 @@ int range_begin(const neighbor::VerletList& list, int t, int threads) {
                           offsets.begin());
 }
 
+// A pair's force on i (j gets its negative) and the torques about each centre.
+inline void add_pair_force(Vec3* force, Vec3* torque, int i, int j, const Vec3& f,
+                           const Vec3& torque_i, const Vec3& torque_j) {
+  force[i] += f;
+  force[j] -= f;
+  torque[i] += torque_i;
+  torque[j] += torque_j;
+}
+
 }  // namespace
 
 DemStepper::DemStepper(const params::CaseParams& p, int threads)
@@ -312,10 +321,7 @@ void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, H
       h.contact_time[k] += dt_;
       // A bridge pulls i towards j (the normal points from i to j).
       const Vec3 f = f_c.force_on_i + hooks.on_contact(h, k, i, j, overlap, c, r_eff) * normal;
-      force[i] += f;
-      force[j] -= f;
-      torque[i] += f_c.torque_on_i;
-      torque[j] += f_c.torque_on_j;
+      add_pair_force(force, torque, i, j, f, f_c.torque_on_i, f_c.torque_on_j);
     }
   }
 }
@@ -354,10 +360,8 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
       const Vec3 normal(b.nx[t], b.ny[t], b.nz[t]);
       const Vec3 f = Vec3(b.fx[t], b.fy[t], b.fz[t]) +
                      hooks.on_contact(h, e.k, e.i, e.j, b.overlap[t], c, b.r_eff[t]) * normal;
-      force[e.i] += f;
-      force[e.j] -= f;
-      torque[e.i] += Vec3(b.t_ix[t], b.t_iy[t], b.t_iz[t]);
-      torque[e.j] += Vec3(b.t_jx[t], b.t_jy[t], b.t_jz[t]);
+      add_pair_force(force, torque, e.i, e.j, f, Vec3(b.t_ix[t], b.t_iy[t], b.t_iz[t]),
+                     Vec3(b.t_jx[t], b.t_jy[t], b.t_jz[t]));
     }
     n_pending = n_batch = 0;
   };
