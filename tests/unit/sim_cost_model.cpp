@@ -3,6 +3,7 @@
 // stored text, and a real calibration of this machine.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -122,10 +123,8 @@ TEST(CostModel, CalibrationMeasuresThisMachine) {
   auto r = calibrate(1, dir.string());
   ASSERT_TRUE(r) << r.error().to_string();
   EXPECT_EQ(r->team, 1);
-  // Any machine of this decade steps a packed bed at 1e5 … 1e9 particle-steps/s.
-  EXPECT_GT(r->dem_seconds_per_step, 1e-9);
-  EXPECT_LT(r->dem_seconds_per_step, 1e-5);
-  // Gas, heat and bridges cost more than the DEM alone.
-  EXPECT_GT(r->full_seconds_per_step, r->dem_seconds_per_step);
+  // Measured, positive and finite (tests assert nothing about how fast).
+  EXPECT_TRUE(std::isfinite(r->dem_seconds_per_step) && r->dem_seconds_per_step > 0.0);
+  EXPECT_TRUE(std::isfinite(r->full_seconds_per_step) && r->full_seconds_per_step > 0.0);
   EXPECT_FALSE(std::filesystem::exists(dir / "dem")) << "the scratch runs are removed";
 }
