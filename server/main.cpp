@@ -60,14 +60,12 @@ class Workers {
     WorkerOptions options;
     options.total_threads = flags.threads;
     options.max_concurrent = flags.max_concurrent;
-    // The cost model gets the threads each job will run with, as the pool computes them.
-    const int per_job =
-        std::max(1, sim::resolve_threads(flags.threads) / std::max(1, flags.max_concurrent));
-    costs_ = std::make_unique<CostCalibration>(flags.data, per_job);
+    // Jobs report to the cost model, which exists before the pool starts.
     options.on_completed = [this](const params::CaseParams& p, const sim::RunSummary& s) {
       costs_->job_completed(p, s);
     };
     pool_ = std::make_unique<WorkerPool>(store, hub, cancels, options);
+    costs_ = std::make_unique<CostCalibration>(flags.data, pool_->threads_per_job());
     pool_->start();
     spdlog::info("event=workers_started workers={} threads_per_job={}", pool_->workers(),
                  pool_->threads_per_job());
@@ -88,7 +86,7 @@ class Workers {
   void stop() { pool_->stop(true); }
 
  private:
-  std::unique_ptr<CostCalibration> costs_;  // before the pool: its jobs report to it
+  std::unique_ptr<CostCalibration> costs_;  // declared first: outlives the pool's jobs
   std::unique_ptr<WorkerPool> pool_;
 };
 

@@ -36,7 +36,8 @@ inline void add_pair_force(Vec3* force, Vec3* torque, int i, int j, const Vec3& 
 }  // namespace
 
 DemStepper::DemStepper(const params::CaseParams& p, int threads)
-    : coefficients_(contact::make_coefficients(p.contact, p.materials)),
+    : isa_(selected_isa()),
+      coefficients_(contact::make_coefficients(p.contact, p.materials)),
       bridges_(p),
       walls_(contact::make_walls(p.geometry)),
       gravity_(p.gravity.enabled ? p.gravity.acceleration : Vec3::Zero()),
@@ -46,8 +47,7 @@ DemStepper::DemStepper(const params::CaseParams& p, int threads)
       threads_(std::max(1, threads)),
       force_buffers_(threads_ - 1),
       torque_buffers_(threads_ - 1),
-      batch_kernel_(pair_batch_kernel(selected_isa())) {
-  isa_ = selected_isa();
+      batch_kernel_(pair_batch_kernel(isa_)) {
   // An unknown or incompatible law was refused by params::validate(); the default remains.
   (void)contact::choose_law(p.contact, law_);
   if (coefficients_.materials() == 1) uniform_ = &coefficients_.pair(0, 0);
@@ -278,18 +278,17 @@ void DemStepper::pair_loop(SimulationState& s, MakeHooks make_hooks) {
   }
 }
 
-template <typename Law, typename Hooks>
-void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, Hooks& hooks,
-                                  Vec3* force, Vec3* torque) {
+template <typename Sphere, typename Touching, typename Opened>
+void DemStepper::walk_range(SimulationState& s, const ForceRange& range, Sphere sphere,
+                            Touching touching, Opened opened) {
   auto& p = s.particles;
   const auto& list = s.neighbors;
   auto& h = s.pairs;
-  const double* damping = pair_damping_.data();
   for (int i = range.begin; i < range.end; ++i) {
     const Vec3 xi = p.position[i];
     const double ri = p.radius[i];
     const int body_i = p.body[i];
-    const int material_i = p.material[i];
+    sphere(i);
     const auto neighbors = list.neighbors_of(i);
     const std::int64_t first = list.offset(i);
     for (std::size_t m = 0; m < neighbors.size(); ++m) {
@@ -299,38 +298,55 @@ void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, H
       const double sum_r = ri + p.radius[j];
       const double dist2 = d.squaredNorm();
       const bool same_body = body_i >= 0 && body_i == p.body[j];
-      if (dist2 >= sum_r * sum_r || same_body) {
-        if (h.touching[k]) {
-          if (!same_body)
-            hooks.on_open(h, k, i, j, pair_coefficients(material_i, p.material[j]),
-                          contact::reduced_radius(ri, p.radius[j]));
-          h.clear(k);
-        }
-        continue;
+      if (dist2 < sum_r * sum_r && !same_body) {
+        touching(i, j, k, d, sum_r, dist2);
+      } else if (h.touching[k]) {
+        if (same_body)
+          h.clear(k);  // no event: the pair is inside one agglomerate
+        else
+          opened(i, j, k);
       }
-      const double inv_dist = 1.0 / std::sqrt(dist2);
-      const double dist = dist2 * inv_dist;
-      const Vec3 normal = d * inv_dist;
-      const double overlap = sum_r - dist;
-      const double r_eff = contact::reduced_radius(ri, p.radius[j]);
-      const contact::PairCoefficients& c = pair_coefficients(material_i, p.material[j]);
-      const contact::ContactForce f_c = contact::pair_contact<Law>(
-          c, normal, overlap, ri, p.radius[j], p.velocity[i], p.velocity[j], p.angular_velocity[i],
-          p.angular_velocity[j], damping[k], r_eff, dt_, h.shear[k]);
-      h.touching[k] = 1;
-      h.contact_time[k] += dt_;
-      // A bridge pulls i towards j (the normal points from i to j).
-      const Vec3 f = f_c.force_on_i + hooks.on_contact(h, k, i, j, overlap, c, r_eff) * normal;
-      add_pair_force(force, torque, i, j, f, f_c.torque_on_i, f_c.torque_on_j);
     }
   }
+}
+
+template <typename Law, typename Hooks>
+void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, Hooks& hooks,
+                                  Vec3* force, Vec3* torque) {
+  auto& p = s.particles;
+  auto& h = s.pairs;
+  const double* damping = pair_damping_.data();
+  const auto touching = [&](int i, int j, std::int64_t k, const Vec3& d, double sum_r,
+                            double dist2) {
+    const double ri = p.radius[i];
+    const double inv_dist = 1.0 / std::sqrt(dist2);
+    const double dist = dist2 * inv_dist;
+    const Vec3 normal = d * inv_dist;
+    const double overlap = sum_r - dist;
+    const double r_eff = contact::reduced_radius(ri, p.radius[j]);
+    const contact::PairCoefficients& c = pair_coefficients(p.material[i], p.material[j]);
+    const contact::ContactForce f_c = contact::pair_contact<Law>(
+        c, normal, overlap, ri, p.radius[j], p.velocity[i], p.velocity[j], p.angular_velocity[i],
+        p.angular_velocity[j], damping[k], r_eff, dt_, h.shear[k]);
+    h.touching[k] = 1;
+    h.contact_time[k] += dt_;
+    // A bridge pulls i towards j (the normal points from i to j).
+    const Vec3 f = f_c.force_on_i + hooks.on_contact(h, k, i, j, overlap, c, r_eff) * normal;
+    add_pair_force(force, torque, i, j, f, f_c.torque_on_i, f_c.torque_on_j);
+  };
+  const auto opened = [&](int i, int j, std::int64_t k) {
+    hooks.on_open(h, k, i, j, pair_coefficients(p.material[i], p.material[j]),
+                  contact::reduced_radius(p.radius[i], p.radius[j]));
+    h.clear(k);
+  };
+  walk_range(
+      s, range, [](int) {}, touching, opened);
 }
 
 template <typename Hooks>
 void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks,
                                Vec3* force, Vec3* torque, PairBatch& b) {
   auto& p = s.particles;
-  const auto& list = s.neighbors;
   auto& h = s.pairs;
   const double* damping = pair_damping_.data();
   const contact::PairCoefficients& c = *uniform_;
@@ -365,59 +381,47 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
     }
     n_pending = n_batch = 0;
   };
-  for (int i = range.begin; i < range.end; ++i) {
-    const Vec3 xi = p.position[i];
-    const double ri = p.radius[i];
-    const int body_i = p.body[i];
-    const Vec3 vi = p.velocity[i];
-    const Vec3 wi = p.angular_velocity[i];
-    const auto neighbors = list.neighbors_of(i);
-    const std::int64_t first = list.offset(i);
-    for (std::size_t m = 0; m < neighbors.size(); ++m) {
-      const int j = neighbors[m];
-      const std::int64_t k = first + static_cast<std::int64_t>(m);
-      const Vec3 d = p.position[j] - xi;
-      const double sum_r = ri + p.radius[j];
-      const bool same_body = body_i >= 0 && body_i == p.body[j];
-      if (d.squaredNorm() >= sum_r * sum_r || same_body) {
-        if (!h.touching[k]) continue;
-        if (same_body) {
-          h.clear(k);  // no event: the pair is inside one agglomerate
-          continue;
-        }
-        pending[n_pending++] = {k, i, j, -1};
-      } else {
-        const int t = n_batch++;
-        b.dx[t] = d[0];
-        b.dy[t] = d[1];
-        b.dz[t] = d[2];
-        b.sum_r[t] = sum_r;
-        b.r_i[t] = ri;
-        b.r_j[t] = p.radius[j];
-        b.v_ix[t] = vi[0];
-        b.v_iy[t] = vi[1];
-        b.v_iz[t] = vi[2];
-        const Vec3& vj = p.velocity[j];
-        b.v_jx[t] = vj[0];
-        b.v_jy[t] = vj[1];
-        b.v_jz[t] = vj[2];
-        b.w_ix[t] = wi[0];
-        b.w_iy[t] = wi[1];
-        b.w_iz[t] = wi[2];
-        const Vec3& wj = p.angular_velocity[j];
-        b.w_jx[t] = wj[0];
-        b.w_jy[t] = wj[1];
-        b.w_jz[t] = wj[2];
-        b.damping[t] = damping[k];
-        const Vec3& shear = h.shear[k];
-        b.sx[t] = shear[0];
-        b.sy[t] = shear[1];
-        b.sz[t] = shear[2];
-        pending[n_pending++] = {k, i, j, t};
-      }
-      if (n_batch == PairBatch::kCapacity || n_pending == kMaxPending) flush();
-    }
-  }
+  // Sphere i's velocities, loaded once for all its entries.
+  Vec3 vi = Vec3::Zero(), wi = Vec3::Zero();
+  const auto sphere = [&](int i) {
+    vi = p.velocity[i];
+    wi = p.angular_velocity[i];
+  };
+  const auto touching = [&](int i, int j, std::int64_t k, const Vec3& d, double sum_r, double) {
+    const int t = n_batch++;
+    b.dx[t] = d[0];
+    b.dy[t] = d[1];
+    b.dz[t] = d[2];
+    b.sum_r[t] = sum_r;
+    b.r_i[t] = p.radius[i];
+    b.r_j[t] = p.radius[j];
+    b.v_ix[t] = vi[0];
+    b.v_iy[t] = vi[1];
+    b.v_iz[t] = vi[2];
+    const Vec3& vj = p.velocity[j];
+    b.v_jx[t] = vj[0];
+    b.v_jy[t] = vj[1];
+    b.v_jz[t] = vj[2];
+    b.w_ix[t] = wi[0];
+    b.w_iy[t] = wi[1];
+    b.w_iz[t] = wi[2];
+    const Vec3& wj = p.angular_velocity[j];
+    b.w_jx[t] = wj[0];
+    b.w_jy[t] = wj[1];
+    b.w_jz[t] = wj[2];
+    b.damping[t] = damping[k];
+    const Vec3& shear = h.shear[k];
+    b.sx[t] = shear[0];
+    b.sy[t] = shear[1];
+    b.sz[t] = shear[2];
+    pending[n_pending++] = {k, i, j, t};
+    if (n_batch == PairBatch::kCapacity || n_pending == kMaxPending) flush();
+  };
+  const auto opened = [&](int i, int j, std::int64_t k) {
+    pending[n_pending++] = {k, i, j, -1};  // judged in list order, at the flush
+    if (n_pending == kMaxPending) flush();
+  };
+  walk_range(s, range, sphere, touching, opened);
   if (n_pending > 0) flush();
 }
 
