@@ -7,11 +7,12 @@
 // combination and chosen once per run.
 //
 // Adding a normal law: write its header (the interface of LinearSpring in
-// normal_spring_dashpot.h: kName, kNeedsLinearSpring-compatibility, spring, force_at,
-// elastic_overlap, collision) and add its type to NormalModels below.
+// normal_spring_dashpot.h: kName, spring, force_at, elastic_overlap, collision) and add its type
+// to NormalModels below. Damping and tangential sub-models also say kNeedsLinearSpring.
 
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "hotbed/contact/contact_law.h"
@@ -46,22 +47,6 @@ namespace detail {
 template <typename... T>
 std::vector<std::string_view> names_of(TypeList<T...>) {
   return {T::kName...};
-}
-
-template <typename... T>
-bool linear_spring_of(TypeList<T...>, int index) {
-  int k = 0;
-  bool is_linear = false;
-  ((is_linear = is_linear || (k++ == index && T::kName == LinearSpring::kName)), ...);
-  return is_linear;
-}
-
-template <typename... T>
-bool needs_linear_spring_of(TypeList<T...>, int index) {
-  int k = 0;
-  bool needs = false;
-  ((needs = needs || (k++ == index && T::kNeedsLinearSpring)), ...);
-  return needs;
 }
 
 template <typename F, typename First, typename... Rest>
@@ -116,13 +101,16 @@ inline std::vector<FieldError> choose_law(const params::ContactParams& p, LawCho
   pick("contact.damping_model", damping_model_names(), p.damping_model, c.damping);
   pick("contact.tangential_model", tangential_model_names(), p.tangential_model, c.tangential);
   if (!errors.empty()) return errors;
-  const bool linear = detail::linear_spring_of(NormalModels{}, c.normal);
-  if (!linear && detail::needs_linear_spring_of(DampingModels{}, c.damping))
+  const auto needs_linear = [](auto model) { return decltype(model)::kNeedsLinearSpring; };
+  const bool linear = detail::with_type(c.normal, NormalModels{}, [](auto normal) {
+    return std::is_same_v<decltype(normal), LinearSpring>;
+  });
+  if (!linear && detail::with_type(c.damping, DampingModels{}, needs_linear))
     errors.push_back({"contact.damping_model", "\"" + p.damping_model +
                                                    "\" derives its dashpot from kn and needs "
                                                    "contact.normal_model \"linear\", got \"" +
                                                    p.normal_model + "\"; use \"tsuji\""});
-  if (!linear && detail::needs_linear_spring_of(TangentialModels{}, c.tangential))
+  if (!linear && detail::with_type(c.tangential, TangentialModels{}, needs_linear))
     errors.push_back({"contact.tangential_model", "\"" + p.tangential_model +
                                                       "\" takes kt as a fraction of kn and needs "
                                                       "contact.normal_model \"linear\", got \"" +
