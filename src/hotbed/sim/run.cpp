@@ -396,12 +396,17 @@ Result<RunSummary> Runner::execute(std::stop_token stop) {
     }
     if (Status s = advance(); !s.ok()) return s.error();
     const std::int64_t step = state_.step;
+    const bool frame = Schedule::due(step, schedule_.stats_every);
+    const bool snapshot = Schedule::due(step, schedule_.snapshot_every);
+    const bool checkpoint_due =
+        Schedule::due(step, schedule_.checkpoint_every) && step < schedule_.total_steps;
+    if (!frame && !snapshot && !checkpoint_due) continue;  // most steps: no clock read
     WallTimer output;
-    if (Schedule::due(step, schedule_.stats_every))
+    if (frame)
       if (Status s = emit_frame(); !s.ok()) return s.error();
-    if (Schedule::due(step, schedule_.snapshot_every))
+    if (snapshot)
       if (Status s = write_snapshot(); !s.ok()) return s.error();
-    if (Schedule::due(step, schedule_.checkpoint_every) && step < schedule_.total_steps)
+    if (checkpoint_due)
       if (Status s = checkpoint(); !s.ok()) return s.error();
     output_seconds_ += output.seconds();
   }
