@@ -25,9 +25,10 @@ struct CaseLimits {
   int max_queued_jobs = 0;            ///< jobs QUEUED at once, over every identity [-]
 };
 
-/// The throughput assumed while nothing has been measured [particle-steps/s]: about what one
-/// worker of a current desktop core does on the demo case.
-inline constexpr double kBuiltInParticleStepsPerS = 2.0e6;
+/// The throughput assumed while nothing has been measured and the cost model is not calibrated
+/// yet (the first seconds after a server's first start) [particle-steps/s]: the full model at
+/// one thread on a 2-core x86-64 machine (docs/performance.md, 9.6e6–1.0e7).
+inline constexpr double kBuiltInParticleStepsPerS = 1.0e7;
 
 /// Engine memory per sphere, SoA fields, neighbor and contact lists together [bytes].
 inline constexpr std::int64_t kBytesPerParticle = 400;
