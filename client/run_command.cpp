@@ -15,8 +15,10 @@
 #include "hotbed/case/case_json.h"
 #include "hotbed/case/case_loader.h"
 #include "hotbed/case/overrides.h"
+#include "hotbed/case/start_state_check.h"
 #include "hotbed/case/to_params.h"
 #include "hotbed/core/json_quote.h"
+#include "hotbed/sim/checkpoint.h"
 #include "hotbed/sim/run.h"
 #include "progress_printer.h"
 
@@ -94,6 +96,21 @@ int run_case(const RunArgs& args) {
   if (!params.ok()) {
     print_error(params.error(), args.json);
     return 1;
+  }
+  if (args.restart.empty() && !params->start_state.checkpoint_path.empty()) {
+    const std::string& from = params->start_state.checkpoint_path;
+    auto source = sim::checkpoint_case_json(from);
+    if (!source.ok()) {
+      print_error(Error{"start_state.checkpoint_path: " + source.error().message,
+                        {{"start_state.checkpoint_path", "no readable checkpoint at " + from}}},
+                  args.json);
+      return 1;
+    }
+    const auto problems = casefile::check_start_state(*params, *source, from);
+    if (!problems.empty()) {
+      print_error(Error{"the case does not fit its start state", problems}, args.json);
+      return 1;
+    }
   }
   sim::RunOptions options;
   options.output_dir = args.output_dir;

@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
@@ -183,6 +184,21 @@ std::vector<std::vector<std::string>> sweep_combinations(const std::vector<std::
     combos = std::move(next);
   }
   return combos;
+}
+
+// A settle-once sweep shares one settled bed: its paths must not change what settling makes.
+Status check_settle_once_paths(const std::vector<std::string>& sets) {
+  for (const std::string& set : sets) {
+    const std::string path = set.substr(0, set.find('='));
+    for (const char* made_by_settling :
+         {"particles", "geometry", "settling", "seed", "start_state"})
+      if (path == made_by_settling || path.rfind(std::string(made_by_settling) + ".", 0) == 0 ||
+          path.rfind(std::string(made_by_settling) + "[", 0) == 0)
+        return Error{"--settle-once: --set " + path +
+                         " changes the settled bed that every combination shares",
+                     {{path, "cannot be swept with --settle-once; sweep it without the flag"}}};
+  }
+  return {};
 }
 
 // --label key=value options into a label map.
@@ -457,6 +473,7 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   // sweep
   auto sweep_case = std::make_shared<CaseArgs>();
   auto sweep_watch = std::make_shared<bool>(false);
+  auto sweep_settle_once = std::make_shared<bool>(false);
   CLI::App* sweep =
       app.add_subcommand("sweep", "Submit one job per combination of --set path=v1,v2,... values");
   sweep->add_option("case", sweep_case->case_file, "Case file")
@@ -465,6 +482,8 @@ void add_server_commands(CLI::App& app, int& exit_code) {
   sweep->add_option("--set", sweep_case->overrides, "path=v1,v2,... (values without commas)")
       ->required();
   sweep->add_flag("--watch", *sweep_watch, "Wait for every job and report each final state");
+  sweep->add_flag("--settle-once", *sweep_settle_once,
+                  "Settle the bed in one job first and start every combination from its state");
   add_common(sweep);
   sweep->callback([=, &exit_code] {
     resolve(*options);
@@ -474,10 +493,37 @@ void add_server_commands(CLI::App& app, int& exit_code) {
       exit_code = print_local_error(Error{error}, *options);
       return;
     }
+    if (*sweep_settle_once)
+      if (Status s = check_settle_once_paths(sweep_case->overrides); !s.ok()) {
+        exit_code = print_local_error(s.error(), *options);
+        return;
+      }
     // Every combination is checked before the first is submitted: a bad value submits nothing.
     std::vector<v1::CaseSpec> specs;
     const auto base_dir = fs::path(sweep_case->case_file).parent_path();
-    for (const auto& combo : combos) {
+    std::optional<v1::CaseSpec> settle;  // --settle-once: the base case, settling only
+    if (*sweep_settle_once) {
+      auto spec = load_with_overrides(CaseArgs{sweep_case->case_file, {"numerics.duration_s=0"}});
+      if (spec.ok()) {
+        auto params = casefile::to_params(*spec, base_dir);
+        if (!params.ok())
+          spec = params.error();
+        else if (!params->settling.enabled)
+          spec = Error{"--settle-once: the case has nothing to settle",
+                       {{"settling.enabled", "must be true for --settle-once, got false"}}};
+      }
+      if (!spec.ok()) {
+        exit_code = print_local_error(spec.error(), *options);
+        return;
+      }
+      settle = *spec;
+    }
+    for (auto combo : combos) {
+      if (settle) {
+        combo.push_back("settling.enabled=false");
+        // Checked with a well-formed id; the settle job's own is set once it exists.
+        combo.push_back("start_state.job_id=j-0000000000000000");
+      }
       auto spec = load_with_overrides(CaseArgs{sweep_case->case_file, combo});
       if (spec.ok())
         if (auto params = casefile::to_params(*spec, base_dir); !params.ok()) spec = params.error();
@@ -490,13 +536,35 @@ void add_server_commands(CLI::App& app, int& exit_code) {
     const std::string sweep_id = "sweep-" + new_request_id().substr(4, 12);
     auto stub = connect(*options);
     std::vector<std::pair<std::string, std::string>> jobs;  // id, combination
+    std::string settle_id;
+    if (settle) {
+      v1::SubmitJobRequest request;
+      request.set_request_id(sweep_id + "-settle");
+      (*request.mutable_labels())["sweep"] = sweep_id;
+      (*request.mutable_labels())["role"] = "settle";
+      *request.mutable_case_spec() = *settle;
+      v1::Job job;
+      const grpc::Status status =
+          call(*stub, *options, &v1::SimulationService::Stub::SubmitJob, request, job);
+      if (!status.ok()) {
+        exit_code = report_failure(status, *options);
+        return;
+      }
+      settle_id = job.id();
+      jobs.emplace_back(settle_id, "settling");
+      std::printf(options->json ? "{\"sweep\":\"%s\",\"job_id\":\"%s\",\"set\":\"settling\"}\n"
+                                : "%s %s settling\n",
+                  sweep_id.c_str(), settle_id.c_str());
+    }
     for (std::size_t c = 0; c < combos.size(); ++c) {
       const auto& combo = combos[c];
-      const v1::CaseSpec* spec = &specs[c];
+      v1::CaseSpec* spec = &specs[c];
+      if (settle) spec->mutable_start_state()->set_job_id(settle_id);
       v1::SubmitJobRequest request;
-      request.set_request_id(sweep_id + "-" + std::to_string(jobs.size()));
+      request.set_request_id(sweep_id + "-" + std::to_string(c));
       std::string description;
       (*request.mutable_labels())["sweep"] = sweep_id;
+      if (settle) (*request.mutable_labels())["start_state"] = settle_id;
       for (const auto& set : combo) {
         const auto eq = set.find('=');
         (*request.mutable_labels())[set.substr(0, eq)] = set.substr(eq + 1);

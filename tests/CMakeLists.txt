@@ -85,7 +85,21 @@ if(TARGET hotbed_python_stubs)
   set_tests_properties(service.python_client PROPERTIES
     LABELS service TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${HOTBED_PYTHON_DIR}")
+  # Settle once, then fan out: sweep combinations from one settled bed against local runs.
+  add_test(NAME service.settle_once_sweep
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/test_settle_once_sweep.py
+                   $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(service.settle_once_sweep PROPERTIES
+    LABELS service TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${HOTBED_PYTHON_DIR}")
 endif()
+
+# The study's report (python3 -m hotbed.report) on small results files written here.
+add_test(NAME unit.study_report
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_study_report.py)
+set_tests_properties(unit.study_report PROPERTIES
+  LABELS unit TIMEOUT 120
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python")
 
 # The per-ISA kernel objects export only their namespaced entry point (a leaked inline
 # function with wide instructions would break the binary on older CPUs).

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "hotbed/case/case_json.h"
+#include "hotbed/case/start_state_check.h"
 #include "hotbed/core/sha256.h"
 #include "server/service/fetch_reactor.h"
 #include "server/service/job_convert.h"
@@ -164,6 +165,7 @@ grpc::Status SimulationService::submit(const std::string& owner,
   }
   CaseCheck check = check_case(request.case_spec(), ctx_.options.case_base_dir, ctx_.options.limits,
                                ctx_.measured_throughput());
+  check_start_state(owner, check);
   for (auto& v : check.violations) errors.push_back(std::move(v));
   if (!errors.empty()) return invalid_argument("invalid SubmitJobRequest", errors);
 
@@ -187,6 +189,7 @@ grpc::Status SimulationService::submit(const std::string& owner,
                                                     : check.params.name;
   spec.labels = Labels(request.labels().begin(), request.labels().end());
   spec.case_json = casefile::case_to_json(request.case_spec());
+  spec.start_job_id = check.params.start_state.job_id;
 
   JobRecord record;
   {
@@ -216,6 +219,34 @@ grpc::Status SimulationService::submit(const std::string& owner,
   if (ctx_.options.on_submit) ctx_.options.on_submit();
   response = job_message(record, true);
   return grpc::Status::OK;
+}
+
+void SimulationService::check_start_state(const std::string& owner, CaseCheck& check) {
+  const params::StartStateParams& from = check.params.start_state;
+  if (!check.case_valid || !from.enabled()) return;
+  if (!from.checkpoint_path.empty()) {
+    check.violations.push_back(
+        {"case_spec.start_state.checkpoint_path",
+         "the server reads no client paths, got \"" + from.checkpoint_path +
+             "\"; give start_state.job_id of a job on this server, or run the case locally"});
+    return;
+  }
+  auto source = ctx_.store.get(owner, from.job_id);
+  if (!source) {
+    check.violations.push_back(
+        {"case_spec.start_state.job_id", "no job \"" + from.job_id + "\" of yours on this server"});
+    return;
+  }
+  if (source->state == JobState::kFailed || source->state == JobState::kCancelled) {
+    check.violations.push_back(
+        {"case_spec.start_state.job_id",
+         "job " + from.job_id + " ended " + std::string(job_state_name(source->state)) +
+             " and left no final state; start from a SUCCEEDED, QUEUED or RUNNING job"});
+    return;
+  }
+  for (FieldError& e :
+       casefile::check_start_state(check.params, source->case_json, "job " + from.job_id))
+    check.violations.push_back({"case_spec." + e.field, std::move(e.message)});
 }
 
 v1::Job SimulationService::job_message(const JobRecord& record, bool full) {
@@ -431,17 +462,19 @@ grpc::ServerUnaryReactor* SimulationService::ValidateCase(grpc::CallbackServerCo
                                                           v1::ValidateCaseResponse* response) {
   std::string owner;
   grpc::Status status = identify(context, owner);
-  if (status.ok()) status = validate(*request, *response);
+  if (status.ok()) status = validate(owner, *request, *response);
   return finish_unary(context->DefaultReactor(), status);
 }
 
-grpc::Status SimulationService::validate(const v1::ValidateCaseRequest& request,
+grpc::Status SimulationService::validate(const std::string& owner,
+                                         const v1::ValidateCaseRequest& request,
                                          v1::ValidateCaseResponse& response) {
   if (!request.has_case_spec()) {
     return invalid_argument("invalid ValidateCaseRequest", {{"case_spec", "is required"}});
   }
-  const CaseCheck check = check_case(request.case_spec(), ctx_.options.case_base_dir,
-                                     ctx_.options.limits, ctx_.measured_throughput());
+  CaseCheck check = check_case(request.case_spec(), ctx_.options.case_base_dir, ctx_.options.limits,
+                               ctx_.measured_throughput());
+  check_start_state(owner, check);
   for (const auto& v : check.violations) {
     auto* out = response.add_violations();
     out->set_field(v.field);

@@ -65,7 +65,11 @@ class SimulationService final : public v1::SimulationService::CallbackService {
                     v1::ListJobsResponse& response);
   grpc::Status cancel(const std::string& owner, const std::string& job_id, v1::Job& response);
   grpc::Status remove(const std::string& owner, const v1::DeleteJobRequest& request);
-  grpc::Status validate(const v1::ValidateCaseRequest& request, v1::ValidateCaseResponse& response);
+  grpc::Status validate(const std::string& owner, const v1::ValidateCaseRequest& request,
+                        v1::ValidateCaseResponse& response);
+  /// A valid case's start_state against what this server holds: a job of `owner` that has a
+  /// final state (or will have one) made on the same bed; client paths are refused.
+  void check_start_state(const std::string& owner, CaseCheck& check);
   grpc::Status info(const std::string& identity, v1::ServerInfo& response);
 
   /// The Job message of `record`, with its queue position while it is QUEUED.

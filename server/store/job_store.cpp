@@ -23,7 +23,7 @@ namespace {
 
 // One entry per schema version; entry i takes the database from version i to i + 1. Released
 // entries are never edited: a change of layout is a new entry at the end.
-constexpr std::array<const char*, 1> kMigrations = {
+constexpr std::array<const char*, 2> kMigrations = {
     R"sql(
 CREATE TABLE jobs (
   ord INTEGER PRIMARY KEY AUTOINCREMENT,  -- creation order: list() pages, the queue's order
@@ -59,6 +59,10 @@ CREATE TABLE job_events (
   time_ms INTEGER NOT NULL,
   PRIMARY KEY (job_id, seq)  -- unique per job; replay from any seq is an index range
 ) WITHOUT ROWID;
+)sql",
+    // 2: the job whose final state this one starts from (CaseSpec.start_state.job_id).
+    R"sql(
+ALTER TABLE jobs ADD COLUMN start_job_id TEXT NOT NULL DEFAULT '';
 )sql"};
 
 constexpr std::size_t kMaxShortField = 256;  // request_id, name, label keys and values [bytes]
@@ -378,8 +382,9 @@ StoreResult<JobRecord> JobStore::submit(const SubmitSpec& spec) {
     }
     const std::string id = impl_->new_job_id();
     SQLite::Statement insert(impl_->db, R"sql(
-INSERT INTO jobs (id, request_id, owner, name, labels, state, case_json, case_hash, created_ms)
-VALUES (?, ?, ?, ?, ?, 'QUEUED', ?, ?, ?))sql");
+INSERT INTO jobs (id, request_id, owner, name, labels, state, case_json, case_hash, created_ms,
+                  start_job_id)
+VALUES (?, ?, ?, ?, ?, 'QUEUED', ?, ?, ?, ?))sql");
     insert.bind(1, id);
     insert.bind(2, spec.request_id);
     insert.bind(3, spec.owner);
@@ -388,6 +393,7 @@ VALUES (?, ?, ?, ?, ?, 'QUEUED', ?, ?, ?))sql");
     insert.bindNoCopy(6, spec.case_json);
     insert.bind(7, hash);
     insert.bind(8, now_ms());
+    insert.bind(9, spec.start_job_id);
     insert.exec();
     txn.commit();
     return *impl_->find(id);
@@ -560,8 +566,12 @@ StoreResult<std::optional<JobRecord>> JobStore::next_queued() {
     // IMMEDIATE takes the write lock before reading, so no other handle can claim the same
     // job between the SELECT and the UPDATE.
     SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
-    SQLite::Statement q(impl_->db,
-                        "SELECT id FROM jobs WHERE state = 'QUEUED' ORDER BY ord LIMIT 1");
+    // A job waits while the job it starts from is still QUEUED or RUNNING; once that one has
+    // ended, however, it is claimed (and fails at once if there is no final state).
+    SQLite::Statement q(impl_->db, R"sql(
+SELECT id FROM jobs AS j WHERE state = 'QUEUED' AND NOT EXISTS (
+  SELECT 1 FROM jobs AS s WHERE s.id = j.start_job_id AND s.state IN ('QUEUED', 'RUNNING'))
+ORDER BY ord LIMIT 1)sql");
     if (!q.executeStep()) return std::optional<JobRecord>();
     const std::string id = q.getColumn(0).getString();
     q.reset();

@@ -37,6 +37,9 @@ struct SubmitSpec {
   /// The case as canonical JSON (the service serializes the CaseSpec deterministically): two
   /// submits carry the same case exactly when these bytes are equal.
   std::string case_json;
+  /// The job whose final state this one starts from (start_state.job_id); empty: none. The
+  /// queue holds this job back while that one is QUEUED or RUNNING.
+  std::string start_job_id;
 };
 
 /// Where a running job stands; written by its worker after each stats frame.
@@ -137,7 +140,8 @@ class JobStore {
   StoreResult<JobRecord> transition(const std::string& id, JobState from, JobState to,
                                     const std::string& message);
 
-  /// Claims the oldest QUEUED job for a worker: marks it RUNNING (attempts + 1) in one
+  /// Claims the oldest QUEUED job for a worker (passing over those whose start job is still
+  /// QUEUED or RUNNING): marks it RUNNING (attempts + 1) in one
   /// immediate transaction, so no two callers, on any handle, ever claim the same job.
   /// nullopt when the queue is empty.
   StoreResult<std::optional<JobRecord>> next_queued();

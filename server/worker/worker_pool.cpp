@@ -332,6 +332,25 @@ void WorkerPool::work() {
   }
 }
 
+Result<fs::path> WorkerPool::start_state_of(const std::string& source, const std::string& owner) {
+  auto record = store_.get(owner, source);
+  if (!record.ok())
+    return Error{"start_state.job_id: job " + source + " is gone (" + record.error().to_string() +
+                 "), so this job has no start state"};
+  if (record->state != JobState::kSucceeded)
+    return Error{"start_state.job_id: job " + source + " ended " +
+                 std::string(job_state_name(record->state)) +
+                 (record->error.empty() ? std::string() : " (" + record->error + ")") +
+                 ", so it left no final state to start from"};
+  auto dir = store_.job_dir(source);
+  if (!dir.ok()) return Error{"start_state.job_id: " + dir.error().to_string()};
+  std::error_code ec;
+  const fs::path checkpoint = *dir / kCheckpointName;
+  if (!fs::exists(checkpoint, ec))
+    return Error{"start_state.job_id: job " + source + " has no " + checkpoint.string()};
+  return checkpoint;
+}
+
 void WorkerPool::run_job(const JobRecord& job) {
   const std::string& id = job.id;
   auto dir = store_.job_dir(id);
@@ -399,6 +418,20 @@ void WorkerPool::run_job(const JobRecord& job) {
   run_options.threads = threads_per_job_;
   run_options.restart_from = restart ? checkpoint : fs::path{};
   run_options.case_json = case_json;
+  if (!restart && !params->start_state.job_id.empty()) {
+    auto from = start_state_of(params->start_state.job_id, job.owner);
+    if (!from.ok()) {
+      {
+        std::lock_guard lock(mutex_);
+        cancels_.remove(id);
+        active_.erase(id);
+      }
+      finish(JobState::kFailed, from.error().message);
+      return;
+    }
+    run_options.start_state = *from;
+    run_options.start_state_source = "job " + params->start_state.job_id;
+  }
   channel.log("running on " + std::to_string(threads_per_job_) + " engine thread" +
               (threads_per_job_ == 1 ? "" : "s"));
   auto summary = sim::run(*params, run_options, observer, token);

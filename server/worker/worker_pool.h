@@ -14,6 +14,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <mutex>
 #include <optional>
@@ -22,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "hotbed/core/error.h"
 #include "hotbed/params/case_params.h"
 #include "hotbed/sim/run.h"
 #include "server/queue/cancel_registry.h"
@@ -83,6 +85,8 @@ class WorkerPool {
  private:
   void work();
   void run_job(const JobRecord& job);
+  /// The final checkpoint of the owner's SUCCEEDED job `source`, or why there is none.
+  Result<std::filesystem::path> start_state_of(const std::string& source, const std::string& owner);
   void record_throughput(double particle_steps_per_second);
 
   JobStore& store_;

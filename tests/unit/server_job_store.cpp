@@ -39,7 +39,7 @@ const FieldError* field(const StoreError& e, const std::string& name) {
 std::string case_json(int n) { return R"({"name": "case )" + std::to_string(n) + R"("})"; }
 
 SubmitSpec spec(const std::string& owner, int n, const std::string& request_id = "") {
-  return SubmitSpec{request_id, owner, "job " + std::to_string(n), {}, case_json(n)};
+  return SubmitSpec{request_id, owner, "job " + std::to_string(n), {}, case_json(n), {}};
 }
 
 class JobStoreTest : public ::testing::Test {
@@ -92,15 +92,15 @@ TEST_F(JobStoreTest, OpensTheDatabaseInWalModeWithItsSchemaVersion) {
   EXPECT_EQ(store_->data_dir(), dir_);
   auto version = store_->schema_version();
   ASSERT_TRUE(version.ok());
-  EXPECT_EQ(*version, 1);
+  EXPECT_EQ(*version, 2);
   SQLite::Database db(dir_ / "hotbed.db", SQLite::OPEN_READONLY);
   EXPECT_EQ(db.execAndGet("PRAGMA journal_mode").getString(), "wal");
-  EXPECT_EQ(db.execAndGet("SELECT MAX(version) FROM schema_version").getInt(), 1);
+  EXPECT_EQ(db.execAndGet("SELECT MAX(version) FROM schema_version").getInt(), 2);
   // Reopening is no migration.
   store_.reset();
   store_ = open_store();
-  EXPECT_EQ(*store_->schema_version(), 1);
-  EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM schema_version").getInt(), 1);
+  EXPECT_EQ(*store_->schema_version(), 2);
+  EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM schema_version").getInt(), 2);
 }
 
 TEST_F(JobStoreTest, RefusesADatabaseFromANewerServer) {
@@ -120,7 +120,7 @@ TEST_F(JobStoreTest, SubmitThenGetReturnsEverything) {
                           std::chrono::system_clock::now().time_since_epoch())
                           .count();
   const Labels labels = {{"sweep", "T=393"}, {"quote\"key", "line\nbreak"}, {"ü", "∆"}};
-  const JobRecord job = submit({"req-1", "alice", "hot bed", labels, case_json(1)});
+  const JobRecord job = submit({"req-1", "alice", "hot bed", labels, case_json(1), {}});
   EXPECT_TRUE(is_job_id(job.id)) << job.id;
   EXPECT_EQ(job.state, S::kQueued);
   EXPECT_EQ(job.case_hash, sha256_hex(case_json(1)));
@@ -210,9 +210,9 @@ TEST_F(JobStoreTest, JobsSubmittedWhilePagingAppearAtTheEnd) {
 }
 
 TEST_F(JobStoreTest, ListFiltersByStateAndLabels) {
-  const JobRecord a = submit({"", "alice", "a", {{"sweep", "1"}, {"t", "393"}}, case_json(1)});
-  const JobRecord b = submit({"", "alice", "b", {{"sweep", "1"}, {"t", "403"}}, case_json(2)});
-  submit({"", "alice", "c", {{"sweep", "2"}}, case_json(3)});
+  const JobRecord a = submit({"", "alice", "a", {{"sweep", "1"}, {"t", "393"}}, case_json(1), {}});
+  const JobRecord b = submit({"", "alice", "b", {{"sweep", "1"}, {"t", "403"}}, case_json(2), {}});
+  submit({"", "alice", "c", {{"sweep", "2"}}, case_json(3), {}});
   ASSERT_TRUE(store_->transition(b.id, S::kQueued, S::kRunning, "").ok());
 
   auto ids = [&](const ListFilter& f) {
@@ -621,16 +621,16 @@ TEST_F(JobStoreTest, BadInputsNameTheFieldAndTheValue) {
     EXPECT_TRUE(contains(f->message, part)) << name << ": " << f->message;
   };
   // Several problems at once are all reported.
-  auto bad = store_->submit({std::string(300, 'r'), "", "", {{"", "v"}}, ""});
+  auto bad = store_->submit({std::string(300, 'r'), "", "", {{"", "v"}}, "", {}});
   ASSERT_FALSE(bad.ok());
   expect_field(bad.error(), "owner", "must not be empty, got \"\"");
   expect_field(bad.error(), "request_id", "300 bytes");
   expect_field(bad.error(), "labels", "keys must not be empty");
   expect_field(bad.error(), "case_json", "must not be empty");
-  auto not_json = store_->submit({"", "alice", "", {}, "{nope"});
+  auto not_json = store_->submit({"", "alice", "", {}, "{nope", {}});
   ASSERT_FALSE(not_json.ok());
   expect_field(not_json.error(), "case_json", "\"{nope\"");
-  auto not_object = store_->submit({"", "alice", "", {}, "[1, 2]"});
+  auto not_object = store_->submit({"", "alice", "", {}, "[1, 2]", {}});
   ASSERT_FALSE(not_object.ok());
   expect_field(not_object.error(), "case_json", "must be a JSON object, got array");
 

@@ -28,7 +28,7 @@ struct Fixture {
            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir);
     store = std::move(*JobStore::open(dir));
-    id = store->submit({"", "alice", "job", {}, "{}"})->id;
+    id = store->submit({"", "alice", "job", {}, "{}", {}})->id;
     auto claimed = store->next_queued();
     EXPECT_TRUE(claimed.ok() && claimed->has_value());
   }

@@ -182,7 +182,7 @@ class WorkerPoolTest : public ::testing::Test {
   }
 
   std::string submit(const std::string& case_json) {
-    auto r = store_->submit(SubmitSpec{"", kOwner, "job", {}, case_json});
+    auto r = store_->submit(SubmitSpec{"", kOwner, "job", {}, case_json, {}});
     EXPECT_TRUE(r.ok()) << r.error().to_string();
     return r.ok() ? r->id : std::string();
   }

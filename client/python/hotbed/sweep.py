@@ -6,6 +6,10 @@
     client = Client()
     jobs = sweep(client, "cases/demo.json", {"contact.restitution": [0.7, 0.9]})
     states = wait_all(client, jobs)
+
+    # settle the bed once, then start every combination from its state
+    settle, jobs = sweep_from_settled(client, "cases/paper_110C.json",
+                                      {"gas.inlet_temperature_k": [373.15, 403.15]})
 """
 from __future__ import annotations
 
@@ -50,6 +54,48 @@ def sweep(client: Client, case: CaseLike, grid: Mapping[str, Sequence[Any]],
         jobs.append(client.submit(base, overrides=point, name=f"{base_name}[{index}]",
                                   labels=job_labels, request_id=f"{sweep_id}-{index}"))
     return jobs
+
+
+# Paths that change the settled bed a settle-once sweep shares.
+SETTLING_PATHS = ("particles", "geometry", "settling", "seed", "start_state")
+
+
+def sweep_from_settled(client: Client, case: CaseLike, grid: Mapping[str, Sequence[Any]],
+                       labels: Optional[Mapping[str, Any]] = None,
+                       sweep_id: Optional[str] = None,
+                       overrides: Optional[Mapping[str, Any]] = None,
+                       name: Optional[str] = None) -> tuple:
+    """Settles the bed once and starts every point of `grid` from its state.
+
+    Submits the case with numerics.duration_s = 0 (settling only; labelled role=settle,
+    request_id `<sweep_id>-settle`), then sweep() with settling off and
+    start_state.job_id = that job; the server holds each point back until the settling job
+    has SUCCEEDED (and fails them if it does not). Returns (settle job, [point jobs]).
+    A grid path under particles, geometry, settling, seed or start_state is refused
+    (ValueError): it would change the bed every point shares.
+    """
+    for path in grid:
+        if any(path == p or path.startswith(p + ".") or path.startswith(p + "[")
+               for p in SETTLING_PATHS):
+            raise ValueError(f"grid path {path!r} changes the settled bed every point shares; "
+                             "sweep it with sweep() instead")
+    sweep_id = sweep_id or uuid.uuid4().hex[:12]
+    base = load_case(case, overrides)
+    if base.HasField("settling") and base.settling.HasField("enabled") \
+            and not base.settling.enabled:
+        raise ValueError("settling.enabled is false: the case has nothing to settle")
+    base_name = name or base.name or "case"
+    settle_labels = {str(k): str(v) for k, v in (labels or {}).items()}
+    settle_labels.update({"sweep": sweep_id, "role": "settle"})
+    settle = client.submit(base, overrides={"numerics.duration_s": 0},
+                           name=f"{base_name}[settle]", labels=settle_labels,
+                           request_id=f"{sweep_id}-settle")
+    point_labels = dict(labels or {})
+    point_labels["start_state"] = settle.id
+    jobs = sweep(client, base, grid, labels=point_labels, sweep_id=sweep_id,
+                 overrides={"settling.enabled": False, "start_state.job_id": settle.id},
+                 name=base_name)
+    return settle, jobs
 
 
 def wait_all(client: Client, jobs: Sequence[Any], timeout_s: Optional[float] = None) -> dict:

@@ -42,13 +42,27 @@ void update_member_velocities(const BodyStore& bodies, particles::ParticleStore&
   }
 }
 
-void initial_integrate(BodyStore& bodies, particles::ParticleStore& particles, double dt) {
+double freeze_rotation(BodyStore& bodies, particles::ParticleStore& particles, std::size_t b) {
+  const double energy = rotational_energy(bodies.quaternion(b), bodies.principal_inertia[b],
+                                          bodies.angular_momentum[b]);
+  bodies.angular_momentum[b] = Vec3::Zero();
+  bodies.angular_velocity[b] = Vec3::Zero();
+  update_member_velocities(bodies, particles, b);
+  return energy;
+}
+
+void initial_integrate(BodyStore& bodies, particles::ParticleStore& particles, double dt,
+                       BodyRotation rotation) {
   const Index n = body_count(bodies);
 #pragma omp parallel for schedule(static) if (n >= kParallelBodies)
   for (Index i = 0; i < n; ++i) {
     const auto b = static_cast<std::size_t>(i);
     bodies.velocity[b] += (0.5 * dt / bodies.mass[b]) * bodies.force[b];
     bodies.position[b] += dt * bodies.velocity[b];
+    if (rotation == BodyRotation::kFrozen) {
+      update_members(bodies, particles, b);
+      continue;
+    }
     bodies.angular_momentum[b] += (0.5 * dt) * bodies.torque[b];
     const Quat q = free_rotation(bodies.quaternion(b), bodies.angular_momentum[b],
                                  bodies.principal_inertia[b], dt);
@@ -77,12 +91,17 @@ void gather_forces(BodyStore& bodies, const particles::ParticleStore& particles)
   for (Index i = 0; i < n; ++i) gather_forces(bodies, particles, static_cast<std::size_t>(i));
 }
 
-void final_integrate(BodyStore& bodies, particles::ParticleStore& particles, double dt) {
+void final_integrate(BodyStore& bodies, particles::ParticleStore& particles, double dt,
+                     BodyRotation rotation) {
   const Index n = body_count(bodies);
 #pragma omp parallel for schedule(static) if (n >= kParallelBodies)
   for (Index i = 0; i < n; ++i) {
     const auto b = static_cast<std::size_t>(i);
     bodies.velocity[b] += (0.5 * dt / bodies.mass[b]) * bodies.force[b];
+    if (rotation == BodyRotation::kFrozen) {
+      update_member_velocities(bodies, particles, b);
+      continue;
+    }
     bodies.angular_momentum[b] += (0.5 * dt) * bodies.torque[b];
     bodies.angular_velocity[b] = angular_velocity_from_momentum(
         bodies.quaternion(b), bodies.principal_inertia[b], bodies.angular_momentum[b]);

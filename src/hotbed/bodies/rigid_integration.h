@@ -61,10 +61,19 @@ inline Quat free_rotation(const Quat& q0, const Vec3& angular_momentum,
   return q.normalized();
 }
 
+/// Whether bodies rotate. kFrozen is the translation-only model of the earlier agglomeration
+/// studies: torques are dropped, L = ω = 0 and the orientation never changes.
+enum class BodyRotation { kFree, kFrozen };
+
+/// Stops body b's rotation: L = ω = 0, members' velocities V and spins zero. Returns the
+/// rotational kinetic energy removed, ½ L·ω [J].
+double freeze_rotation(BodyStore& bodies, particles::ParticleStore& particles, std::size_t b);
+
 /// First half of the step: half kick of V and L, drift of x_c, free rotation of q over dt, then
 /// member positions, velocities and angular velocities from the body. Uses the force and
 /// torque gathered at the end of the previous step.
-void initial_integrate(BodyStore& bodies, particles::ParticleStore& particles, double dt);
+void initial_integrate(BodyStore& bodies, particles::ParticleStore& particles, double dt,
+                       BodyRotation rotation = BodyRotation::kFree);
 
 /// Sums the members' forces and torques into every body's F and T (about x_c).
 void gather_forces(BodyStore& bodies, const particles::ParticleStore& particles);
@@ -74,7 +83,8 @@ void gather_forces(BodyStore& bodies, const particles::ParticleStore& particles,
 
 /// Second half of the step: half kick of V and L with the gathered F and T, ω = R I⁻¹ Rᵀ L,
 /// then member velocities and angular velocities.
-void final_integrate(BodyStore& bodies, particles::ParticleStore& particles, double dt);
+void final_integrate(BodyStore& bodies, particles::ParticleStore& particles, double dt,
+                     BodyRotation rotation = BodyRotation::kFree);
 
 /// Sets body b's members' positions x_k = x_c + R b_k, velocities and angular velocities.
 void update_members(const BodyStore& bodies, particles::ParticleStore& particles, std::size_t b);

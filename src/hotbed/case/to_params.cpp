@@ -1,5 +1,6 @@
 #include "hotbed/case/to_params.h"
 
+#include <cctype>
 #include <set>
 #include <string>
 #include <system_error>
@@ -59,9 +60,11 @@ class Converter {
       p.agglomerates.glue_groups.emplace_back(g.particle_indices().begin(),
                                               g.particle_indices().end());
     }
+    HOTBED_TAKE(p.agglomerates.frozen_rotation, s.agglomerates(), frozen_rotation);
     numerics(s.numerics(), p.numerics);
     settling(s.settling(), p.settling);
     output(s.output(), p.output);
+    start_state(s, p);
     return p;
   }
 
@@ -388,6 +391,34 @@ class Converter {
     check_.non_negative("numerics.neighbor_skin_m", out.neighbor_skin);
   }
 
+  void start_state(const v1::CaseSpec& s, params::CaseParams& p) {
+    if (!s.has_start_state()) return;
+    const v1::StartState& in = s.start_state();
+    params::StartStateParams& out = p.start_state;
+    HOTBED_TAKE(out.gas, in, gas);
+    out.job_id = in.job_id();
+    if (!in.checkpoint_path().empty()) {
+      const fs::path path(in.checkpoint_path());
+      out.checkpoint_path = (path.is_absolute() ? path : base_dir_ / path).lexically_normal();
+    }
+    if (!out.checkpoint_path.empty() && !out.job_id.empty())
+      check_.fail("start_state", "set checkpoint_path or job_id, not both (got \"" +
+                                     in.checkpoint_path() + "\" and \"" + out.job_id + "\")");
+    if (!out.job_id.empty() && !valid_job_id(out.job_id))
+      check_.fail("start_state.job_id",
+                  "must be \"j-\" and 16 lower-case hex digits, got \"" + out.job_id + "\"");
+    if (in.has_gas() && !out.enabled())
+      check_.fail("start_state.gas", "needs start_state.checkpoint_path or start_state.job_id");
+  }
+
+  static bool valid_job_id(const std::string& id) {
+    if (id.size() != 18 || id.rfind("j-", 0) != 0) return false;
+    for (std::size_t k = 2; k < id.size(); ++k)
+      if (!std::isdigit(static_cast<unsigned char>(id[k])) && (id[k] < 'a' || id[k] > 'f'))
+        return false;
+    return true;
+  }
+
   void settling(const v1::Settling& s, params::SettlingParams& out) {
     HOTBED_TAKE(out.enabled, s, enabled);
     HOTBED_TAKE(out.duration, s, duration_s);
@@ -570,6 +601,7 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
     v1::GlueGroup* o = a->add_glue_groups();
     for (const int index : group) o->add_particle_indices(index);
   }
+  a->set_frozen_rotation(p.agglomerates.frozen_rotation);
 
   v1::Numerics* n = s.mutable_numerics();
   n->set_dem_time_step_s(p.numerics.dem_time_step);
@@ -586,6 +618,13 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
   o->set_checkpoint_interval_s(p.output.checkpoint_interval);
   o->set_agglomerate_size_bins(p.output.agglomerate_size_bins);
   o->set_log_bins(p.output.log_bins);
+
+  if (p.start_state.enabled()) {
+    v1::StartState* st = s.mutable_start_state();
+    st->set_checkpoint_path(p.start_state.checkpoint_path);
+    st->set_job_id(p.start_state.job_id);
+    st->set_gas(p.start_state.gas);
+  }
   return s;
 }
 

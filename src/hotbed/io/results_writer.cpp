@@ -59,16 +59,20 @@ Result<ResultsWriter> ResultsWriter::create(const std::filesystem::path& dir, co
   ResultsWriter writer(dir, std::move(file.value()));
   Hdf5File& h5 = writer.file_;
   const std::string version = info.hotbed_version.empty() ? HOTBED_VERSION : info.hotbed_version;
-  const Status started =
-      in_order([&] { return h5.set_attribute("/", "hotbed_version", version); },
-               [&] { return h5.set_attribute("/", "case_json", info.case_json); },
-               [&] { return h5.set_attribute("/", "seed", info.seed); },
-               [&] { return h5.set_attribute("/", "threads", info.threads); },
-               [&] { return h5.set_attribute("/", "status", "RUNNING"); },
-               [&] { return h5.create_group("/timeseries"); },
-               [&] { return h5.create_group("/distributions"); },
-               [&] { return h5.create_group("/profiles"); },
-               [&] { return h5.create_group("/snapshots"); }, [&] { return h5.flush(); });
+  const Status started = in_order(
+      [&] { return h5.set_attribute("/", "hotbed_version", version); },
+      [&] { return h5.set_attribute("/", "case_json", info.case_json); },
+      [&] { return h5.set_attribute("/", "seed", info.seed); },
+      [&] { return h5.set_attribute("/", "threads", info.threads); },
+      [&] { return h5.set_attribute("/", "status", "RUNNING"); },
+      [&] {
+        return info.start_state.empty() ? Status{}
+                                        : h5.set_attribute("/", "start_state", info.start_state);
+      },
+      [&] { return h5.create_group("/timeseries"); },
+      [&] { return h5.create_group("/distributions"); },
+      [&] { return h5.create_group("/profiles"); }, [&] { return h5.create_group("/snapshots"); },
+      [&] { return h5.flush(); });
   if (!started.ok()) return started.error();
   return writer;
 }

@@ -41,6 +41,9 @@ struct RunInfo {
   std::string case_json;       ///< the full case as JSON
   std::uint64_t seed = 0;      ///< the case's random seed (stored as uint64)
   std::int64_t threads = 1;    ///< worker threads of the run
+  /// Where the initial state came from (source, its time and step, the checkpoint's SHA-256);
+  /// empty for a fresh start, and then no start_state attribute is written.
+  std::string start_state;
 };
 
 /// Root attributes written when a run ends.

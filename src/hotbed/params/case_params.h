@@ -65,6 +65,17 @@ struct InsertionParams {
   std::vector<int> file_type_material;  ///< LAMMPS atom type (1-based) → material; empty: all 0
 };
 
+/// The spheres an insertion describes: species counts or explicit particles; −1 for a particle
+/// file, whose count is known only once it is read.
+inline long long described_particles(const InsertionParams& insertion) {
+  if (insertion.kind == InsertionKind::kExplicit)
+    return static_cast<long long>(insertion.particles.size());
+  if (insertion.kind == InsertionKind::kFile) return -1;
+  long long total = 0;
+  for (const SpeciesParams& s : insertion.species) total += s.count;
+  return total;
+}
+
 /// Which of the five walls of the pseudo-2-D bed exist. The top is open.
 struct WallsParams {
   bool x_low = true, x_high = true;  ///< side walls x = 0 and x = width
@@ -152,6 +163,8 @@ struct BridgeParams {
 /// Agglomerates made at the start by gluing chosen particles into rigid bodies.
 struct AgglomerateParams {
   std::vector<std::vector<int>> glue_groups;  ///< particle indices per body, each ≥ 2
+  /// Translation only: bodies keep their orientation, L = 0 (the model the paper argues against).
+  bool frozen_rotation = false;
 };
 
 /// Time stepping (PHYSICS.md §1–§2).
@@ -177,6 +190,14 @@ struct OutputParams {
   int log_bins = 40;                 ///< bins of the log-spaced distributions
 };
 
+/// Where the initial state comes from: a fresh insertion, or an earlier run's checkpoint.
+struct StartStateParams {
+  std::string checkpoint_path;  ///< absolute; empty: not from a file
+  std::string job_id;           ///< an earlier job on the server; empty: not from a job
+  bool gas = false;             ///< also take the gas field
+  bool enabled() const { return !checkpoint_path.empty() || !job_id.empty(); }
+};
+
 /// Everything one case needs.
 struct CaseParams {
   std::string name = "case";
@@ -193,6 +214,7 @@ struct CaseParams {
   NumericsParams numerics;
   SettlingParams settling;
   OutputParams output;
+  StartStateParams start_state;
 };
 
 }  // namespace hotbed::params

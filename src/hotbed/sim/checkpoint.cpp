@@ -165,6 +165,12 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
   return {};
 }
 
+Result<std::string> checkpoint_case_json(const std::filesystem::path& path) {
+  auto file = Hdf5File::open(path);
+  if (!file.ok()) return file.error();
+  return file->read_attribute<std::string>("/", "case_json");
+}
+
 Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, SimulationState& state) {
   auto file = Hdf5File::open(path);
   if (!file.ok()) return file.error();

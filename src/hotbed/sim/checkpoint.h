@@ -33,6 +33,9 @@ struct CheckpointInfo {
 Status write_checkpoint(const std::filesystem::path& path, SimulationState& state,
                         const CheckpointInfo& info);
 
+/// The case a checkpoint was written by (its root attribute case_json), without loading it.
+Result<std::string> checkpoint_case_json(const std::filesystem::path& path);
+
 /// Loads a checkpoint into `state` (whose neighbour-list box and skin come from the case).
 Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, SimulationState& state);
 

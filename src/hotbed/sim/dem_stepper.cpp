@@ -42,6 +42,8 @@ DemStepper::DemStepper(const params::CaseParams& p, int threads)
       walls_(contact::make_walls(p.geometry)),
       gravity_(p.gravity.enabled ? p.gravity.acceleration : Vec3::Zero()),
       dt_(p.numerics.dem_time_step),
+      rotation_(p.agglomerates.frozen_rotation ? bodies::BodyRotation::kFrozen
+                                               : bodies::BodyRotation::kFree),
       box_lo_(Vec3::Zero()),
       box_hi_(p.geometry.width, p.geometry.thickness, p.geometry.height),
       threads_(std::max(1, threads)),
@@ -118,6 +120,8 @@ Status DemStepper::finish_bridges(SimulationState& s) {
                      std::to_string(p.id[e.j]) + " at t = " + std::to_string(s.time) +
                      " s: " + m.error().message};
       s.merge_energy_loss += m->energy_lost;
+      if (rotation_ == bodies::BodyRotation::kFrozen && m->body >= 0)
+        s.merge_energy_loss += bodies::freeze_rotation(s.bodies, p, m->body);
       ++s.sintered_pairs;
       merged = true;
     }
@@ -151,7 +155,7 @@ bool DemStepper::integrate_first_half(SimulationState& s) {
     moved_far = moved_far || (x - x_build[i]).squaredNorm() > limit2;
   }
   if (s.bodies.size() > 0) {
-    bodies::initial_integrate(s.bodies, p, dt_);
+    bodies::initial_integrate(s.bodies, p, dt_, rotation_);
     moved_far = moved_far || s.neighbors.needs_rebuild(p.position);
   }
   return moved_far;
@@ -459,7 +463,7 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick,
   }
   if (s.bodies.size() > 0) {
     bodies::gather_forces(s.bodies, p);
-    if (kick) bodies::final_integrate(s.bodies, p, dt_);
+    if (kick) bodies::final_integrate(s.bodies, p, dt_, rotation_);
   }
 }
 

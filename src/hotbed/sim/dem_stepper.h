@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hotbed/bodies/rigid_integration.h"
 #include "hotbed/contact/law_registry.h"
 #include "hotbed/contact/pair_coefficients.h"
 #include "hotbed/contact/walls.h"
@@ -60,6 +61,8 @@ class DemStepper {
   std::vector<double> bridge_cohesion(const SimulationState& s) const;
 
   double time_step() const { return dt_; }
+  /// Whether bodies rotate (agglomerates.frozen_rotation).
+  bodies::BodyRotation rotation() const { return rotation_; }
   /// The instruction set of the batched contact kernel (pair_batch.h).
   Isa isa() const { return isa_; }
   int threads() const { return threads_; }
@@ -130,6 +133,7 @@ class DemStepper {
   contact::WallSet walls_;
   Vec3 gravity_;
   double dt_;
+  bodies::BodyRotation rotation_;  ///< frozen: the translation-only agglomerate model
   Vec3 box_lo_, box_hi_;
   int threads_;   ///< requested
   int team_ = 1;  ///< used for the current particle count

@@ -1,11 +1,15 @@
 #include "hotbed/sim/run.h"
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 #include <optional>
 #include <vector>
 
 #include "hotbed/bodies/multisphere_merge.h"
+#include "hotbed/bodies/rigid_integration.h"
+#include "hotbed/core/sha256.h"
 #include "hotbed/core/timer.h"
 #include "hotbed/io/results_writer.h"
 #include "hotbed/particles/insertion.h"
@@ -109,6 +113,14 @@ class Runner {
  private:
   Status start_fresh();
   Status start_from_checkpoint();
+  /// A new run on an earlier run's state (params.start_state): its own clock, frames, ledger.
+  Status start_from_state();
+  /// The checkpoint the case starts from; empty: a fresh insertion.
+  Result<std::filesystem::path> start_state_path() const;
+  /// Whether the state's gas field lies on this case's grid (restart or start state `path`).
+  Status check_gas_grid(const std::filesystem::path& path);
+  /// Bodies present at the start keep no rotation in the translation-only model.
+  void freeze_bodies();
   Status emit_frame();
   Status write_snapshot();
   Status checkpoint();
@@ -162,10 +174,11 @@ Status Runner::start_fresh() {
       return Error{"agglomerates.glue[" + std::to_string(g) + "]: " + merged.error().message};
     state_.merge_energy_loss += merged->energy_lost;
   }
+  freeze_bodies();
   stepper_.prepare(state_);
   if (gas_) gas_->allocate(state_);
   auto writer = io::ResultsWriter::create(
-      options_.output_dir, io::RunInfo{HOTBED_VERSION, options_.case_json, p_.seed, threads_});
+      options_.output_dir, io::RunInfo{HOTBED_VERSION, options_.case_json, p_.seed, threads_, {}});
   if (!writer.ok()) return writer.error();
   results_.emplace(std::move(*writer));
   if (Status s = emit_frame(); !s.ok()) return s;
@@ -177,14 +190,7 @@ Status Runner::start_from_checkpoint() {
   auto info = read_checkpoint(options_.restart_from, state_);
   if (!info.ok()) return info.error();
   if (gas_) {
-    const gas::GasGrid& grid = gas_->solver().grid();
-    if (state_.gas.grid.nx != grid.nx || state_.gas.grid.nz != grid.nz ||
-        state_.gas.pressure.size() != grid.cells() || state_.gas.u.size() != grid.x_faces() ||
-        state_.gas.w.size() != grid.z_faces())
-      return Error{options_.restart_from.string() +
-                   ": the checkpoint holds no gas field on this case's grid (gas.cells_x " +
-                   std::to_string(grid.nx) + ", gas.cells_z " + std::to_string(grid.nz) + ")"};
-    state_.gas.grid = grid;
+    if (Status s = check_gas_grid(options_.restart_from); !s.ok()) return s;
     if (gas_->has_energy()) gas_->restore_ledger(state_.energy_ledger);
   }
   const std::size_t n = state_.particles.size();
@@ -197,6 +203,98 @@ Status Runner::start_from_checkpoint() {
   if (!writer.ok()) return writer.error();
   results_.emplace(std::move(*writer));
   last_frame_step_ = state_.step;
+  return {};
+}
+
+Status Runner::check_gas_grid(const std::filesystem::path& path) {
+  const gas::GasGrid& grid = gas_->solver().grid();
+  if (state_.gas.grid.nx != grid.nx || state_.gas.grid.nz != grid.nz ||
+      state_.gas.pressure.size() != grid.cells() || state_.gas.u.size() != grid.x_faces() ||
+      state_.gas.w.size() != grid.z_faces())
+    return Error{path.string() +
+                 ": the checkpoint holds no gas field on this case's grid (gas.cells_x " +
+                 std::to_string(grid.nx) + ", gas.cells_z " + std::to_string(grid.nz) + ")"};
+  state_.gas.grid = grid;
+  return {};
+}
+
+void Runner::freeze_bodies() {
+  if (stepper_.rotation() != bodies::BodyRotation::kFrozen) return;
+  for (std::size_t b = 0; b < state_.bodies.size(); ++b)
+    state_.merge_energy_loss += bodies::freeze_rotation(state_.bodies, state_.particles, b);
+}
+
+Result<std::filesystem::path> Runner::start_state_path() const {
+  const params::StartStateParams& from = p_.start_state;
+  if (!options_.start_state.empty()) return options_.start_state;
+  if (!from.checkpoint_path.empty()) return std::filesystem::path(from.checkpoint_path);
+  if (!from.job_id.empty())
+    return Error{"start_state.job_id: \"" + from.job_id +
+                 "\" names a job of a server; only that server can start from it (run it "
+                 "there, or give the job's checkpoint.h5 as start_state.checkpoint_path)"};
+  return std::filesystem::path();
+}
+
+Status Runner::start_from_state() {
+  auto path = start_state_path();
+  if (!path.ok()) return path.error();
+  std::string digest;
+  {
+    std::ifstream in(*path, std::ios::binary);
+    if (!in)
+      return Error{"start_state: cannot read \"" + path->string() + "\"",
+                   {{"start_state", "no readable checkpoint at " + path->string()}}};
+    Sha256 hash;
+    std::vector<char> buffer(1 << 20);
+    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount())
+      hash.update(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
+    digest = hash.hex();
+  }
+  auto info = read_checkpoint(*path, state_);
+  if (!info.ok()) return Error{"start_state: " + info.error().message};
+  const long long described = params::described_particles(p_.insertion);
+  if (described >= 0 && static_cast<long long>(state_.particles.size()) != described)
+    return Error{"start_state: " + path->string() + " holds " +
+                     std::to_string(state_.particles.size()) + " spheres, the case describes " +
+                     std::to_string(described),
+                 {{"particles", "must describe the start state's " +
+                                    std::to_string(state_.particles.size()) + " spheres"}}};
+  const double source_time = state_.time;
+  const std::int64_t source_step = state_.step;
+  // This run's own clock, frames, counters and energy ledger; the state itself stays.
+  state_.step = 0;
+  state_.time = 0.0;
+  state_.frames_written = 0;
+  state_.snapshots_written = 0;
+  state_.merge_energy_loss = 0.0;
+  state_.sintered_pairs = 0;
+  state_.alarm_armed = true;
+  state_.ended_contact_times.clear();
+  state_.judged_repulsion.clear();
+  state_.energy_ledger = {};
+  state_.gas_enthalpy_start = state_.particle_enthalpy_start = 0.0;
+  freeze_bodies();
+  if (!gas_) {
+    state_.gas = gas::GasField{};
+  } else if (p_.start_state.gas) {
+    if (Status s = check_gas_grid(*path); !s.ok()) return s;
+  } else {
+    gas_->allocate(state_);
+  }
+  char origin[160];
+  std::snprintf(origin, sizeof origin, " at t = %.9g s (step %lld), checkpoint sha256 ",
+                source_time, static_cast<long long>(source_step));
+  const std::string source =
+      (options_.start_state_source.empty() ? path->string() : options_.start_state_source) +
+      origin + digest;
+  observer_.on_log("starting from " + source);
+  io::RunInfo run_info{HOTBED_VERSION, options_.case_json, p_.seed, threads_, {}};
+  run_info.start_state = source;
+  auto writer = io::ResultsWriter::create(options_.output_dir, run_info);
+  if (!writer.ok()) return writer.error();
+  results_.emplace(std::move(*writer));
+  if (Status s = emit_frame(); !s.ok()) return s;
+  if (schedule_.snapshot_every > 0) return write_snapshot();
   return {};
 }
 
@@ -384,8 +482,10 @@ Status Runner::finish(RunStatus status) {
 }
 
 Result<RunSummary> Runner::execute(std::stop_token stop) {
-  if (Status s = options_.restart_from.empty() ? start_fresh() : start_from_checkpoint(); !s.ok())
-    return s.error();
+  const Status started = !options_.restart_from.empty() ? start_from_checkpoint()
+                         : p_.start_state.enabled()     ? start_from_state()
+                                                        : start_fresh();
+  if (!started.ok()) return started.error();
   start_step_ = state_.step;
   timer_.reset();
   RunStatus status = RunStatus::kCompleted;

@@ -19,6 +19,11 @@ struct RunOptions {
   int threads = 0;                     ///< 0: every core
   std::filesystem::path restart_from;  ///< a checkpoint.h5 to continue from; empty: fresh
   std::string case_json;               ///< the case as given, stored in the results
+  /// The checkpoint.h5 of params.start_state.job_id, resolved by the server that ran that job;
+  /// a case with start_state.checkpoint_path needs none. Ignored when restarting.
+  std::filesystem::path start_state;
+  /// Where the start state came from, for the record (e.g. "job j-…"); empty: its path.
+  std::string start_state_source;
 };
 
 /// Where a run stands, reported after every stats frame.
@@ -65,8 +70,10 @@ struct RunSummary {
 };
 
 /// Runs a validated case to its end, or until `stop` is requested (then it checkpoints and
-/// returns kStopped). With options.restart_from it continues a checkpointed run, and the
-/// results equal those of the uninterrupted run bit for bit for the same thread count.
+/// returns kStopped). With params.start_state it begins from that earlier run's state at
+/// t = 0 (results.h5 records the source in its root attribute start_state). With
+/// options.restart_from it continues a checkpointed run, and the results equal those of the
+/// uninterrupted run bit for bit for the same thread count.
 Result<RunSummary> run(const params::CaseParams& params, const RunOptions& options,
                        Observer& observer, std::stop_token stop = {});
 
