@@ -58,6 +58,13 @@ add_test(NAME slow.umf_curve
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/umf_curve)
 set_tests_properties(slow.umf_curve PROPERTIES LABELS slow TIMEOUT 3600)
 
+# A shortened study on a reduced bed, settled once, then the report (a few minutes on two
+# cores): docs/paper.md.
+add_test(NAME slow.study_report
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/study_report.py
+                 $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/study_report)
+set_tests_properties(slow.study_report PROPERTIES LABELS slow TIMEOUT 3600)
+
 # The agglomeration trend with the inlet temperature on the reduced bed, four seeds, the first
 # through hotbed-server and its stream (about 45 minutes on two cores): docs/validation.md §13.
 if(TARGET hotbed_python_stubs)
