@@ -37,7 +37,12 @@ std::string bed_json(const stats::FrameStats& f) {
   }
   std::snprintf(text, sizeof text, ",\"bed_height_m\":%.6g,\"bubble_fraction\":%.6g",
                 f.bed->bed_height, f.bed->bubble_fraction);
-  return out + text;
+  out += text;
+  if (f.defluidization) {
+    std::snprintf(text, sizeof text, ",\"defluidization_index\":%.4g", f.defluidization->index);
+    out += text;
+  }
+  return out;
 }
 
 }  // namespace
@@ -84,6 +89,7 @@ void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& 
   if (f.bed && std::isfinite(f.bed->pressure_drop_ratio))
     std::fprintf(out_, "  dP/(W/A) %.3f  bubbles %.2f  bed %.4f m", f.bed->pressure_drop_ratio,
                  f.bed->bubble_fraction, f.bed->bed_height);
+  if (f.defluidization) std::fprintf(out_, "  defluidization %.2f", f.defluidization->index);
   if (live_) {
     std::fprintf(out_, "\033[K");
     line_open_ = true;

@@ -66,8 +66,8 @@ def main():
         if r["particle_temperature_k"]:
             by_run.setdefault(r["run"], []).append(float(r["particle_temperature_k"]))
     means = {k: sum(v) / len(v) for k, v in by_run.items()}
-    hot = [v for k, v in means.items() if "130C" in k and "frozen" not in k]
-    cold = [v for k, v in means.items() if "110C" in k]
+    hot = [v for k, v in means.items() if k == "t130"]
+    cold = [v for k, v in means.items() if k == "t110"]
     print("mean particle temperature of the profiles [K]:", means)
     if not (hot and cold and hot[0] > cold[0]):
         failures.append(f"the 130 °C bed is not hotter than the 110 °C one: {means}")

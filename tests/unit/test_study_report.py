@@ -97,14 +97,14 @@ class StudyReport(unittest.TestCase):
         report.report([self.hot, self.cold], self.out, snapshot_times=(1.0, 3.0), mass_time=3.0,
                       force_time=3.0, contact_time_at=3.0, contact_window=1.0)
         count = rows(os.path.join(self.out, "fig3_agglomerate_count.csv"))
-        hot = [r for r in count if "403" in r["run"] or "130C" in r["run"]]
+        hot = [r for r in count if r["run"] == "hot"]
         # gas-on frames only, counted from gas-on: 0.5 … 4.0 s, twice the frame index
         self.assertEqual([float(r["time_s"]) for r in hot][:2], [0.5, 1.0])
         self.assertEqual(int(hot[-1]["agglomerate_count"]), 16)
 
         mass = rows(os.path.join(self.out, "fig4_mass_distribution.csv"))
-        hot_mass = [r for r in mass if "130C" in r["run"]]
-        cold_mass = [r for r in mass if "100C" in r["run"]]
+        hot_mass = [r for r in mass if r["run"] == "hot"]
+        cold_mass = [r for r in mass if r["run"] == "cold"]
         # frame at 3 s after gas-on is frame 6 (hot); the cold run ends at 2 s: its frame 4
         self.assertEqual(int(hot_mass[0]["count"]), 6)
         self.assertEqual(float(hot_mass[0]["time_s"]), 3.0)
@@ -112,18 +112,18 @@ class StudyReport(unittest.TestCase):
         self.assertEqual(float(cold_mass[0]["time_s"]), 2.0)
 
         forces = rows(os.path.join(self.out, "fig5_force_distributions.csv"))
-        repulsion = [r for r in forces if r["force"] == "repulsion" and "130C" in r["run"]]
+        repulsion = [r for r in forces if r["force"] == "repulsion" and r["run"] == "hot"]
         self.assertEqual(int(repulsion[0]["count"]), sum(range(7)))  # judged up to frame 6
-        cohesion = [r for r in forces if r["force"] == "cohesion" and "130C" in r["run"]]
+        cohesion = [r for r in forces if r["force"] == "cohesion" and r["run"] == "hot"]
         self.assertEqual(int(cohesion[0]["count"]), 6)  # the bridges at that frame only
 
         contact = rows(os.path.join(self.out, "fig6_contact_time.csv"))
-        hot_contact = [r for r in contact if "130C" in r["run"]]
+        hot_contact = [r for r in contact if r["run"] == "hot"]
         self.assertEqual(int(hot_contact[0]["count"]), 5 + 6)  # frames in (2, 3] s
         self.assertEqual(int(hot_contact[3]["count"]), 2)
 
         profiles = rows(os.path.join(self.out, "fig2_temperature_profiles.csv"))
-        hot_profile = [r for r in profiles if "130C" in r["run"]]
+        hot_profile = [r for r in profiles if r["run"] == "hot"]
         self.assertAlmostEqual(float(hot_profile[0]["gas_temperature_k"]), 403.15)
         self.assertAlmostEqual(float(hot_profile[0]["particle_temperature_k"]), 369.0)
         self.assertEqual(hot_profile[1]["particle_temperature_k"], "")  # no spheres: no value
@@ -131,8 +131,10 @@ class StudyReport(unittest.TestCase):
         fluid = rows(os.path.join(self.out, "fig7_fluidization.csv"))
         self.assertAlmostEqual(float(fluid[-1]["defluidization_index"]), 0.8)
 
-    def test_runs_are_labelled_by_their_case(self):
+    def test_runs_are_labelled_by_their_case_and_named_by_their_folder(self):
+        self.assertEqual(report.load_run(self.hot).key, "hot")
         run = report.load_run(self.cold)
+        self.assertEqual(run.key, "cold")
         self.assertIn("100 °C", run.label)
         self.assertIn("no rotation", run.label)
         self.assertIn("5.0e-07", run.label)

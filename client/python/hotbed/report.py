@@ -104,6 +104,9 @@ def describe(case: dict, attrs: dict) -> tuple:
     if frozen:
         parts.append("no rotation")
         key.append("frozen")
+    seed = case.get("seed")
+    if seed is not None and int(seed) != 1:
+        parts.append(f"seed {int(seed)}")
     if dt is not None:
         parts.append(f"Δt = {float(dt):.1e} s")
     if not parts:
@@ -137,6 +140,8 @@ def load_run(path) -> Run:
         for name in f.get("snapshots", {}):
             snapshots.append((float(f["snapshots"][name].attrs["time"]), name))
     label, key = describe(case, attrs)
+    # The run's folder (or file) names it uniquely: several runs may share a case.
+    key = path.stem if path.name != "results.h5" else (path.parent.resolve().name or key)
     settling = _case_value(case, "settling.enabled", True)
     gas_on = float(_case_value(case, "settling.duration_s", 1.0)) if settling else 0.0
     # Every time the report shows counts from gas-on, as the paper's do.
