@@ -27,11 +27,11 @@ p130|paper_130C.json|FROM_SETTLED
 p110_seed2|paper_110C.json|seed=2 numerics.duration_s=2
 p110_dt05|paper_110C.json|numerics.dem_time_step_s=5e-7 numerics.duration_s=2
 p110_dt2|paper_110C.json|numerics.dem_time_step_s=2e-6 numerics.duration_s=2
-p130_preheated|paper_130C.json|PREHEATED numerics.duration_s=10
-p130_preheated_frozen|paper_130C.json|PREHEATED numerics.duration_s=10 agglomerates.frozen_rotation=true
+p130_preheated|paper_130C.json|PREHEATED numerics.duration_s=2
+p110_frozen|paper_110C.json|FROM_SETTLED agglomerates.frozen_rotation=true
 p110_4umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=1.84
-p110_2umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=0.92 numerics.duration_s=5
-p110_5umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=2.3 numerics.duration_s=5
+p110_2umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=0.92 numerics.duration_s=4
+p110_5umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=2.3 numerics.duration_s=4
 RUNS
 }
 

@@ -45,6 +45,18 @@ TEST(Defluidization, ZeroForAFluidizedBedAndOneForADefluidizedOne) {
   EXPECT_DOUBLE_EQ(dead.index, 0.875);
 }
 
+TEST(Defluidization, AGluedBedTheGasCannotLiftCountsAsUnsupported) {
+  // A bubbling bed's ΔP scatters around W/A: up to 25 % above it counts nothing.
+  EXPECT_EQ(stats::defluidization(bed(0.2, false), grid(), bed_stats(1.2, 0.2)).support_loss, 0.0);
+  // Twice the weight, as through a fixed bed above Umf (the bed held by its bridges): all.
+  EXPECT_DOUBLE_EQ(stats::defluidization(bed(0.0, false), grid(), bed_stats(2.0, 0.0)).support_loss,
+                   1.0);
+  EXPECT_NEAR(stats::defluidization(bed(0.0, false), grid(), bed_stats(1.625, 0.0)).support_loss,
+              0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(stats::defluidization(bed(0.0, false), grid(), bed_stats(3.0, 0.0)).support_loss,
+                   1.0);
+}
+
 TEST(Defluidization, EachIndicatorCountsAQuarter) {
   // Gas carries 60 % of the weight, no bubbles, spheres moving, none glued.
   const auto d = stats::defluidization(bed(0.2, false), grid(), bed_stats(0.6, 0.0));

@@ -7,7 +7,11 @@ namespace hotbed::stats {
 Defluidization defluidization(const particles::ParticleStore& p, const gas::GasGrid& grid,
                               const BedStats& bed) {
   Defluidization d;
-  d.support_loss = std::clamp(1.0 - bed.pressure_drop_ratio, 0.0, 1.0);
+  const double ratio = bed.pressure_drop_ratio;
+  d.support_loss =
+      ratio < 1.0
+          ? std::clamp(1.0 - ratio, 0.0, 1.0)
+          : std::clamp((ratio - kOverloadStart) / (kOverloadFull - kOverloadStart), 0.0, 1.0);
   d.no_bubbles = std::clamp(1.0 - bed.bubble_fraction / kBubblingFraction, 0.0, 1.0);
   const double layer = 2.0 * grid.dz();
   double mass = 0.0, immobile = 0.0, agglomerated = 0.0;

@@ -3,7 +3,10 @@
 // indicators, each 0 for a freely bubbling bed and 1 for a defluidized one, averaged:
 //
 //   support_loss         clamp(1 − ΔP/(W/A), 0, 1): the gas no longer carries the bed's
-//                        weight (it bypasses channels or a sintered mass)
+//                        weight (it bypasses channels or a sintered mass); or, above
+//                        kOverloadStart, clamp((ΔP/(W/A) − 1.25)/0.75, 0, 1): the gas pushes
+//                        through a bed it cannot lift, as through a fixed bed above Umf (a bed
+//                        glued by its bridges; a bubbling bed stays within ±25 % of W/A)
 //   no_bubbles           clamp(1 − bubble_fraction/kBubblingFraction, 0, 1): bubbles stop
 //   immobile_bottom      mass share of the spheres in the bottom layer (centres below two cell
 //                        rows, 6 mm in the paper's grid) slower than kImmobileSpeed
@@ -21,6 +24,8 @@ namespace hotbed::stats {
 
 inline constexpr double kBubblingFraction = 0.05;  ///< bubble fraction of a bubbling bed [-]
 inline constexpr double kImmobileSpeed = 0.01;     ///< [m/s]
+inline constexpr double kOverloadStart = 1.25;     ///< ΔP/(W/A) above which the bed is held [-]
+inline constexpr double kOverloadFull = 2.0;       ///< and at which it counts fully [-]
 inline constexpr double kAlarmThreshold = 0.5;
 inline constexpr double kAlarmRearm = 0.4;
 
