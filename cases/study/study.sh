@@ -27,11 +27,13 @@ p130|paper_130C.json|FROM_SETTLED
 p110_seed2|paper_110C.json|seed=2 numerics.duration_s=2
 p110_dt05|paper_110C.json|numerics.dem_time_step_s=5e-7 numerics.duration_s=2
 p110_dt2|paper_110C.json|numerics.dem_time_step_s=2e-6 numerics.duration_s=2
-p130_preheated|paper_130C.json|PREHEATED numerics.duration_s=2
+p130_preheated|paper_130C.json|PREHEATED=403.15 numerics.duration_s=2
+p110_preheated_delayed|paper_110C.json|PREHEATED=383.15 bridges.start_delay_s=0.25 numerics.duration_s=20
+p110_preheated_delayed_frozen|paper_110C.json|PREHEATED=383.15 bridges.start_delay_s=0.25 numerics.duration_s=20 agglomerates.frozen_rotation=true
 p110_frozen|paper_110C.json|FROM_SETTLED agglomerates.frozen_rotation=true
 p110_4umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=1.84
-p110_2umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=0.92 numerics.duration_s=4
-p110_5umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=2.3 numerics.duration_s=4
+p110_2umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=0.92 numerics.duration_s=2
+p110_5umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=2.3 numerics.duration_s=2
 RUNS
 }
 
@@ -45,10 +47,11 @@ for name in "$@"; do
     case $o in
       FROM_SETTLED) sets+=(--set settling.enabled=false
                            --set "start_state.checkpoint_path=$(realpath "$out")/settled/checkpoint.h5") ;;
-      # The bed and the gas in it start at the inlet temperature (docs/paper.md §3).
-      PREHEATED) sets+=(--set "particles.species[0].temperature_k=403.15"
-                        --set "particles.species[1].temperature_k=403.15"
-                        --set "gas.initial_temperature_k=403.15") ;;
+      # The bed and the gas in it start at the inlet temperature T (docs/paper.md §3).
+      PREHEATED=*) t=${o#PREHEATED=}
+                   sets+=(--set "particles.species[0].temperature_k=$t"
+                          --set "particles.species[1].temperature_k=$t"
+                          --set "gas.initial_temperature_k=$t") ;;
       *) sets+=(--set "$o") ;;
     esac
   done

@@ -18,6 +18,42 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "client",
 from hotbed.report import load_run  # noqa: E402
 
 ALARM = 0.5  # stats/defluidization.h kAlarmThreshold
+BOTTOM = 0.005  # m: the layer above the distributor where the paper sees hot zones
+CORNER = 0.005  # m: from a side wall
+
+
+def hot_zones(run, t):
+    """Mean particle temperature of the whole bed, of the bottom layer, of its two corners and
+    of its middle, at the snapshot nearest t [K]."""
+    if not run.snapshots:
+        return [float("nan")] * 4
+    t_snap, group = min(run.snapshots, key=lambda s: abs(s[0] - t))
+    width = float(run.case.get("geometry", {}).get("width_m", 0.06))
+    with h5py.File(run.path, "r") as f:
+        x = np.asarray(f["snapshots"][group]["position"])
+        temp = np.asarray(f["snapshots"][group]["temperature"])
+    low = x[:, 2] < BOTTOM
+    corner = low & ((x[:, 0] < CORNER) | (x[:, 0] > width - CORNER))
+    middle = low & ~corner
+    return [float(temp.mean()), float(temp[low].mean()), float(temp[corner].mean()),
+            float(temp[middle].mean())]
+
+
+def heated_height(run, t):
+    """Over the second up to t: the lowest height at which the gas has given up 90 % of its
+    excess temperature over the bed's mean particle temperature [m]."""
+    if "gas_temperature" not in run.profiles:
+        return float("nan")
+    z, gas = run.profiles["gas_temperature"]
+    on = run.gas_on()
+    pick = on[: gas.shape[0]] & (run.time[: gas.shape[0]] > t - 1.0) & \
+        (run.time[: gas.shape[0]] <= t + 1e-9)
+    profile = gas[pick].mean(axis=0)
+    bed = float(np.mean(run.timeseries["mean_particle_temperature"][: gas.shape[0]][pick]))
+    inlet = float(run.case.get("gas", {}).get("inlet_temperature_k", profile[0]))
+    excess = (profile - bed) / max(inlet - bed, 1e-9)
+    below = np.nonzero(excess < 0.1)[0]
+    return float(z[below[0]]) if below.size else float("nan")
 
 
 def median_of(run, name, k, cumulative=False, since=None):
@@ -49,7 +85,8 @@ def main(argv=None):
     header = ["run", "label", "wall_s", "end_s", "time_s", "agglomerates", "in_agglomerates",
               "largest", "mean_t_k", "max_t_k", "dp_ratio", "bubble_fraction",
               "defluidization_index", "index_max", "alarm_at_s", "cohesion_median_n",
-              "repulsion_median_n", "contact_time_median_s"]
+              "repulsion_median_n", "contact_time_median_s", "snapshot_mean_t_k",
+              "bottom_t_k", "bottom_corner_t_k", "bottom_middle_t_k", "gas_heated_height_mm"]
     rows = []
     for path in args.runs:
         run = load_run(path)
@@ -75,7 +112,9 @@ def main(argv=None):
                 f"{np.nanmean(index[last]):.3f}", f"{np.nanmax(index[on & (run.time <= t + 1e-9)]):.3f}",
                 alarm, f"{median_of(run, 'cohesion_force', k):.3g}",
                 f"{median_of(run, 'repulsion_force', k, cumulative=True):.3g}",
-                f"{median_of(run, 'contact_time', k, since=t - 1.0):.3g}"])
+                f"{median_of(run, 'contact_time', k, since=t - 1.0):.3g}",
+                *(f"{v:.2f}" for v in hot_zones(run, t)),
+                f"{1e3 * heated_height(run, t):.1f}"])
     with open(args.output, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(header)

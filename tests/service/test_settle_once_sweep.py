@@ -143,6 +143,18 @@ class SettleOnceSweep(unittest.TestCase):
             outlets.add(round(float(series["gas_outlet_temperature"][-1]), 6))
         self.assertEqual(len(outlets), 4)
 
+        # The study's report takes job ids and fetches their results through the client.
+        figures = os.path.join(self.tmp.name, "figures")
+        report = subprocess.run(
+            [sys.executable, "-m", "hotbed.report", jobs[0].id, jobs[3].id, "--server",
+             self.address, "-o", figures, "--snapshot-times", "0.01,0.03"],
+            capture_output=True, text=True, timeout=300)
+        self.assertEqual(report.returncode, 0, report.stdout + report.stderr)
+        with open(os.path.join(figures, "fig3_agglomerate_count.csv")) as f:
+            named = {line.split(",")[0] for line in f.read().splitlines()[1:]}
+        self.assertEqual(named, {jobs[0].id, jobs[3].id})
+        self.assertTrue(os.path.exists(os.path.join(figures, "fig7_fluidization.png")))
+
     def test_the_cli_sweeps_from_one_settled_bed_and_refuses_a_path_that_changes_it(self):
         done = self.cli("sweep", self.case_file, "--set", "gas.inlet_temperature_k=383.15,393.15",
                         "--settle-once", "--watch", "--json")
