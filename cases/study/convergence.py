@@ -8,7 +8,8 @@ temperature, and the particle- and gas-temperature profiles in the bottom 10 mm.
 usage: convergence.py REFERENCE_DIR STUDY_DIR SEED_DIR -o OUT_DIR [--window 0.5] [--until 2]
 Writes OUT_DIR/timestep_check.csv (one row per window and run) and timestep_check.png, and
 prints for each quantity whether |study − reference| stays within the seed scatter
-|seed − study| (or within 5 % of the reference where the scatter is smaller).
+|seed − study| (or within 5 % of the reference, of its rise above 368.15 K for a temperature,
+where the scatter is smaller).
 """
 import argparse
 import csv
@@ -30,6 +31,7 @@ QUANTITIES = [("agglomerate_count", "agglomerates"),
               ("bubble_fraction", "bubble fraction"),
               ("mean_particle_temperature", "mean particle temperature [K]")]
 BOTTOM = 0.010  # m: the profiles are compared in the bottom 10 mm, where the gas gives its heat
+START_K = 368.15  # the paper's spheres start at their softening point
 
 
 def windows(run, width, until):
@@ -86,7 +88,9 @@ def main(argv=None):
         ref = np.array([r[name] for r in table["reference"]])
         study = np.array([r[name] for r in table["study"]])
         seed = np.array([r[name] for r in table["seed"]])
-        allowed = np.maximum(np.abs(seed - study), 0.05 * np.abs(ref))
+        # 5 % of the quantity, or for a temperature of its rise since the start
+        scale = np.abs(ref - START_K) if "temperature" in name else np.abs(ref)
+        allowed = np.maximum(np.abs(seed - study), 0.05 * scale)
         ok = bool(np.all(np.abs(study - ref) <= allowed))
         verdicts.append((name, ok, np.abs(study - ref), allowed))
     axes[0].legend(fontsize=7)

@@ -298,12 +298,12 @@ def fig4_mass_distribution(runs, out, at, written):
         k = run.frame_at(at)
         c = counts[min(k, counts.shape[0] - 1)]
         x = _centres(edges)
-        ax.step(x, c, where="mid", label=_at_label(run, k, at))
+        ax.step(x, np.where(c > 0, c, np.nan), where="mid", label=_at_label(run, k, at))
         rows += [(run.key, f"{run.time[k]:.4f}", f"{a:.4e}", f"{b:.4e}", int(n))
                  for a, b, n in zip(edges[:-1], edges[1:], c)]
     ax.set_xscale("log")
-    ax.set_yscale("symlog", linthresh=1)
-    ax.set_xlabel("agglomerate mass [kg]")
+    ax.set_yscale("log")
+    ax.set_xlabel("agglomerate mass [kg] (a 1 mm sphere: 4.8e-7 kg)")
     ax.set_ylabel(f"agglomerates at t = {at:g} s")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
