@@ -536,6 +536,22 @@ void add_server_commands(CLI::App& app, int& exit_code) {
     const std::string sweep_id = "sweep-" + new_request_id().substr(4, 12);
     auto stub = connect(*options);
     std::vector<std::pair<std::string, std::string>> jobs;  // id, combination
+    // Submits one job and prints its line; false (exit_code set) when the server refused it.
+    const auto submit = [&](const v1::SubmitJobRequest& request, const std::string& description) {
+      v1::Job job;
+      const grpc::Status status =
+          call(*stub, *options, &v1::SimulationService::Stub::SubmitJob, request, job);
+      if (!status.ok()) {
+        exit_code = report_failure(status, *options);
+        return false;
+      }
+      jobs.emplace_back(job.id(), description);
+      std::printf(
+          options->json ? "{\"sweep\":\"%s\",\"job_id\":\"%s\",\"set\":%s}\n" : "%s %s %s\n",
+          sweep_id.c_str(), job.id().c_str(),
+          options->json ? hotbed::json_quote(description).c_str() : description.c_str());
+      return true;
+    };
     std::string settle_id;
     if (settle) {
       v1::SubmitJobRequest request;
@@ -543,18 +559,8 @@ void add_server_commands(CLI::App& app, int& exit_code) {
       (*request.mutable_labels())["sweep"] = sweep_id;
       (*request.mutable_labels())["role"] = "settle";
       *request.mutable_case_spec() = *settle;
-      v1::Job job;
-      const grpc::Status status =
-          call(*stub, *options, &v1::SimulationService::Stub::SubmitJob, request, job);
-      if (!status.ok()) {
-        exit_code = report_failure(status, *options);
-        return;
-      }
-      settle_id = job.id();
-      jobs.emplace_back(settle_id, "settling");
-      std::printf(options->json ? "{\"sweep\":\"%s\",\"job_id\":\"%s\",\"set\":\"settling\"}\n"
-                                : "%s %s settling\n",
-                  sweep_id.c_str(), settle_id.c_str());
+      if (!submit(request, "settling")) return;
+      settle_id = jobs.back().first;
     }
     for (std::size_t c = 0; c < combos.size(); ++c) {
       const auto& combo = combos[c];
@@ -571,18 +577,7 @@ void add_server_commands(CLI::App& app, int& exit_code) {
         description += (description.empty() ? "" : " ") + set;
       }
       *request.mutable_case_spec() = *spec;
-      v1::Job job;
-      const grpc::Status status =
-          call(*stub, *options, &v1::SimulationService::Stub::SubmitJob, request, job);
-      if (!status.ok()) {
-        exit_code = report_failure(status, *options);
-        return;
-      }
-      jobs.emplace_back(job.id(), description);
-      std::printf(
-          options->json ? "{\"sweep\":\"%s\",\"job_id\":\"%s\",\"set\":%s}\n" : "%s %s %s\n",
-          sweep_id.c_str(), job.id().c_str(),
-          options->json ? hotbed::json_quote(description).c_str() : description.c_str());
+      if (!submit(request, description)) return;
     }
     std::fflush(stdout);
     exit_code = 0;

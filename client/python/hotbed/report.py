@@ -174,6 +174,14 @@ def _centres(edges: np.ndarray) -> np.ndarray:
     return np.sqrt(edges[:-1] * edges[1:])
 
 
+def _log_y(ax) -> None:
+    """A log count axis where the axis holds any count above zero (else it stays linear: a
+    short run may have no agglomerate or bridge yet)."""
+    if any(np.nanmax(np.where(np.isfinite(y), y, 0), initial=0) > 0
+           for y in (line.get_ydata() for line in ax.get_lines())):
+        ax.set_yscale("log")
+
+
 def _at_label(run: Run, frame: int, wanted: float) -> str:
     t = run.time[frame]
     return run.label if abs(t - wanted) < 1e-6 else f"{run.label} (t = {t:.2f} s, ends before)"
@@ -302,7 +310,7 @@ def fig4_mass_distribution(runs, out, at, written):
         rows += [(run.key, f"{run.time[k]:.4f}", f"{a:.4e}", f"{b:.4e}", int(n))
                  for a, b, n in zip(edges[:-1], edges[1:], c)]
     ax.set_xscale("log")
-    ax.set_yscale("log")
+    _log_y(ax)
     ax.set_xlabel("agglomerate mass [kg] (a 1 mm sphere: 4.8e-7 kg)")
     ax.set_ylabel(f"agglomerates at t = {at:g} s")
     ax.grid(alpha=0.3)
@@ -336,7 +344,7 @@ def fig5_force_distributions(runs, out, at, written):
                       fontsize=9)
     for ax in axes:
         ax.set_xscale("log")
-        ax.set_yscale("log")
+        _log_y(ax)
         ax.set_xlabel("force [N]")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("contacts")
@@ -362,7 +370,7 @@ def fig6_contact_time(runs, out, at, window, written):
         rows += [(run.key, f"{t_hi - window:.4f}", f"{t_hi:.4f}", f"{a:.4e}", f"{b:.4e}", int(n))
                  for a, b, n in zip(edges[:-1], edges[1:], c)]
     ax.set_xscale("log")
-    ax.set_yscale("log")
+    _log_y(ax)
     ax.set_xlabel("contact time [s]")
     ax.set_ylabel(f"contacts ended in the {window:g} s up to t = {at:g} s")
     ax.grid(alpha=0.3)
