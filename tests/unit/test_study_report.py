@@ -128,6 +128,11 @@ class StudyReport(unittest.TestCase):
         self.assertAlmostEqual(float(hot_profile[0]["particle_temperature_k"]), 369.0)
         self.assertEqual(hot_profile[1]["particle_temperature_k"], "")  # no spheres: no value
 
+        report.report([self.hot, self.cold], self.out, profile_time=1.0, profile_window=0.5)
+        early = [r for r in rows(os.path.join(self.out, "fig2_temperature_profiles.csv"))
+                 if r["run"] == "hot"]
+        self.assertEqual((float(early[0]["from_s"]), float(early[0]["to_s"])), (0.5, 1.0))
+
         fluid = rows(os.path.join(self.out, "fig7_fluidization.csv"))
         self.assertAlmostEqual(float(fluid[-1]["defluidization_index"]), 0.8)
 

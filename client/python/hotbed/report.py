@@ -9,7 +9,8 @@ for, each as NAME.png beside NAME.csv:
 
   fig1_snapshots_<run>       the bed coloured by particle temperature at --snapshot-times
   fig2_temperature_profiles  gas and particle temperature against height, averaged over the
-                             last --profile-window seconds of each run (one line per run)
+                             --profile-window seconds up to --profile-time (default: each
+                             run's end), one line per run
   fig3_agglomerate_count     agglomerates (>= 2 spheres) against time
   fig4_mass_distribution     agglomerates by mass at --mass-time
   fig5_force_distributions   cohesion (bridged contacts at --force-time) and repulsion f_rep,max
@@ -240,7 +241,7 @@ def fig1_snapshots(runs, out, times, written):
         written += [out / f"{name}.png", out / f"{name}.csv"]
 
 
-def fig2_temperature_profiles(runs, out, window, written):
+def fig2_temperature_profiles(runs, out, window, written, at=None):
     usable = [r for r in runs if "gas_temperature" in r.profiles
               and "particle_temperature" in r.profiles and r.gas_on().any()]
     if not usable:
@@ -249,7 +250,9 @@ def fig2_temperature_profiles(runs, out, window, written):
     rows = []
     for run in usable:
         t_end = run.time[run.gas_on()][-1]
-        pick = run.gas_on() & (run.time >= t_end - window)
+        if at is not None:
+            t_end = min(t_end, run.time[run.frame_at(at)])
+        pick = run.gas_on() & (run.time > t_end - window - 1e-9) & (run.time <= t_end + 1e-9)
         z, gas = run.profiles["gas_temperature"]
         _, solid = run.profiles["particle_temperature"]
         n = min(len(run.time), gas.shape[0])
@@ -429,7 +432,7 @@ def is_job_id(text: str) -> bool:
 
 
 def report(inputs, out, *, server=None, token=None, snapshot_times=(6.0, 12.0, 30.0),
-           profile_window=1.0, mass_time=20.0, force_time=20.0, contact_time_at=15.0,
+           profile_window=1.0, profile_time=None, mass_time=20.0, force_time=20.0, contact_time_at=15.0,
            contact_window=1.0, cache=None) -> list:
     """Writes every figure the inputs hold data for into `out`; returns the files written."""
     out = Path(out)
@@ -445,7 +448,7 @@ def report(inputs, out, *, server=None, token=None, snapshot_times=(6.0, 12.0, 3
         raise ValueError("no inputs")
     written = []
     fig1_snapshots(runs, out, snapshot_times, written)
-    fig2_temperature_profiles(runs, out, profile_window, written)
+    fig2_temperature_profiles(runs, out, profile_window, written, profile_time)
     fig3_agglomerate_count(runs, out, written)
     fig4_mass_distribution(runs, out, mass_time, written)
     fig5_force_distributions(runs, out, force_time, written)
@@ -473,6 +476,8 @@ def main(argv=None) -> int:
                         help="Fig. 1 times [s], comma-separated (default 6,12,30)")
     parser.add_argument("--profile-window", type=float, default=1.0,
                         help="Fig. 2: average over the last this many seconds (default 1)")
+    parser.add_argument("--profile-time", type=float, default=None,
+                        help="Fig. 2: average up to this time [s] instead of each run's end")
     parser.add_argument("--mass-time", type=float, default=20.0, help="Fig. 4 time [s]")
     parser.add_argument("--force-time", type=float, default=20.0, help="Fig. 5 time [s]")
     parser.add_argument("--contact-time-at", type=float, default=15.0, help="Fig. 6 time [s]")
@@ -482,6 +487,7 @@ def main(argv=None) -> int:
     try:
         written = report(args.inputs, args.output, server=args.server, token=args.token,
                          snapshot_times=args.snapshot_times, profile_window=args.profile_window,
+                         profile_time=args.profile_time,
                          mass_time=args.mass_time, force_time=args.force_time,
                          contact_time_at=args.contact_time_at, contact_window=args.window)
     except (OSError, ValueError, KeyError) as e:
