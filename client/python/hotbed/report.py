@@ -175,6 +175,12 @@ def _centres(edges: np.ndarray) -> np.ndarray:
     return np.sqrt(edges[:-1] * edges[1:])
 
 
+def _bin_rows(prefix: tuple, edges: np.ndarray, counts: np.ndarray) -> list:
+    """CSV rows of one histogram: `prefix`, then each bin's low and high edge and its count."""
+    return [(*prefix, f"{a:.4e}", f"{b:.4e}", int(n))
+            for a, b, n in zip(edges[:-1], edges[1:], counts)]
+
+
 def _log_y(ax) -> None:
     """A log count axis where the axis holds any count above zero (else it stays linear: a
     short run may have no agglomerate or bridge yet)."""
@@ -310,8 +316,7 @@ def fig4_mass_distribution(runs, out, at, written):
         c = counts[min(k, counts.shape[0] - 1)]
         x = _centres(edges)
         ax.step(x, np.where(c > 0, c, np.nan), where="mid", label=_at_label(run, k, at))
-        rows += [(run.key, f"{run.time[k]:.4f}", f"{a:.4e}", f"{b:.4e}", int(n))
-                 for a, b, n in zip(edges[:-1], edges[1:], c)]
+        rows += _bin_rows((run.key, f"{run.time[k]:.4f}"), edges, c)
     ax.set_xscale("log")
     _log_y(ax)
     ax.set_xlabel("agglomerate mass [kg] (a 1 mm sphere: 4.8e-7 kg)")
@@ -334,14 +339,12 @@ def fig5_force_distributions(runs, out, at, written):
         edges, cohesion = run.distributions["cohesion_force"]
         c = cohesion[min(k, cohesion.shape[0] - 1)]
         axes[0].step(_centres(edges), c, where="mid", label=_at_label(run, k, at))
-        rows += [(run.key, "cohesion", f"{run.time[k]:.4f}", f"{a:.4e}", f"{b:.4e}", int(n))
-                 for a, b, n in zip(edges[:-1], edges[1:], c)]
+        rows += _bin_rows((run.key, "cohesion", f"{run.time[k]:.4f}"), edges, c)
         if "repulsion_force" in run.distributions:
             edges, repulsion = run.distributions["repulsion_force"]
             r = repulsion[: k + 1].sum(axis=0)
             axes[1].step(_centres(edges), r, where="mid", label=_at_label(run, k, at))
-            rows += [(run.key, "repulsion", f"{run.time[k]:.4f}", f"{a:.4e}", f"{b:.4e}", int(n))
-                     for a, b, n in zip(edges[:-1], edges[1:], r)]
+            rows += _bin_rows((run.key, "repulsion", f"{run.time[k]:.4f}"), edges, r)
     axes[0].set_title(f"cohesion of the bridged contacts at t = {at:g} s", fontsize=9)
     axes[1].set_title(f"repulsion f_rep,max of the contacts judged up to t = {at:g} s",
                       fontsize=9)
@@ -370,8 +373,7 @@ def fig6_contact_time(runs, out, at, window, written):
         pick = (run.time[: counts.shape[0]] > t_hi - window) & (run.time[: counts.shape[0]] <= t_hi)
         c = counts[pick].sum(axis=0)
         ax.step(_centres(edges), c, where="mid", label=_at_label(run, k, at))
-        rows += [(run.key, f"{t_hi - window:.4f}", f"{t_hi:.4f}", f"{a:.4e}", f"{b:.4e}", int(n))
-                 for a, b, n in zip(edges[:-1], edges[1:], c)]
+        rows += _bin_rows((run.key, f"{t_hi - window:.4f}", f"{t_hi:.4f}"), edges, c)
     ax.set_xscale("log")
     _log_y(ax)
     ax.set_xlabel("contact time [s]")
