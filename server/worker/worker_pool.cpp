@@ -400,6 +400,18 @@ void WorkerPool::run_job(const JobRecord& job) {
   if (!write_file(*dir / kCaseName, case_json))
     channel.log("warning: " + (*dir / kCaseName).string() + " could not be written");
 
+  // The start state is resolved before the job registers for cancels: a job without one
+  // fails here and has nothing to unregister.
+  std::optional<fs::path> start_state;
+  if (!restart && !params->start_state.job_id.empty()) {
+    auto from = start_state_of(params->start_state.job_id, job.owner);
+    if (!from.ok()) {
+      finish(JobState::kFailed, from.error().message);
+      return;
+    }
+    start_state = *from;
+  }
+
   std::stop_token token;
   {
     std::lock_guard lock(mutex_);
@@ -418,18 +430,8 @@ void WorkerPool::run_job(const JobRecord& job) {
   run_options.threads = threads_per_job_;
   run_options.restart_from = restart ? checkpoint : fs::path{};
   run_options.case_json = case_json;
-  if (!restart && !params->start_state.job_id.empty()) {
-    auto from = start_state_of(params->start_state.job_id, job.owner);
-    if (!from.ok()) {
-      {
-        std::lock_guard lock(mutex_);
-        cancels_.remove(id);
-        active_.erase(id);
-      }
-      finish(JobState::kFailed, from.error().message);
-      return;
-    }
-    run_options.start_state = *from;
+  if (start_state) {
+    run_options.start_state = *start_state;
     run_options.start_state_source = "job " + params->start_state.job_id;
   }
   channel.log("running on " + std::to_string(threads_per_job_) + " engine thread" +
