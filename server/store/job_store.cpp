@@ -176,14 +176,6 @@ std::optional<std::int64_t> optional_int(const SQLite::Column& c) {
 
 }  // namespace
 
-bool is_job_id(std::string_view id) {
-  if (id.size() != 18 || id.substr(0, 2) != "j-") return false;
-  for (const char c : id.substr(2)) {
-    if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'))) return false;
-  }
-  return true;
-}
-
 struct JobStore::Impl {
   explicit Impl(std::filesystem::path dir)
       : data_dir(std::move(dir)),

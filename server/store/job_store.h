@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hotbed/core/job_id.h"
 #include "server/queue/job_state.h"
 #include "server/store/store_error.h"
 
@@ -185,6 +186,6 @@ class JobStore {
 };
 
 /// Whether `id` has the form of a job id ("j-" and 16 lowercase hex digits).
-bool is_job_id(std::string_view id);
+using hotbed::is_job_id;
 
 }  // namespace hotbed::server

@@ -1,11 +1,11 @@
 #include "hotbed/case/to_params.h"
 
-#include <cctype>
 #include <set>
 #include <string>
 #include <system_error>
 
 #include "hotbed/case/field_names.h"
+#include "hotbed/core/job_id.h"
 #include "hotbed/params/field_checks.h"
 #include "hotbed/params/validate.h"
 
@@ -404,19 +404,11 @@ class Converter {
     if (!out.checkpoint_path.empty() && !out.job_id.empty())
       check_.fail("start_state", "set checkpoint_path or job_id, not both (got \"" +
                                      in.checkpoint_path() + "\" and \"" + out.job_id + "\")");
-    if (!out.job_id.empty() && !valid_job_id(out.job_id))
+    if (!out.job_id.empty() && !is_job_id(out.job_id))
       check_.fail("start_state.job_id",
                   "must be \"j-\" and 16 lower-case hex digits, got \"" + out.job_id + "\"");
     if (in.has_gas() && !out.enabled())
       check_.fail("start_state.gas", "needs start_state.checkpoint_path or start_state.job_id");
-  }
-
-  static bool valid_job_id(const std::string& id) {
-    if (id.size() != 18 || id.rfind("j-", 0) != 0) return false;
-    for (std::size_t k = 2; k < id.size(); ++k)
-      if (!std::isdigit(static_cast<unsigned char>(id[k])) && (id[k] < 'a' || id[k] > 'f'))
-        return false;
-    return true;
   }
 
   void settling(const v1::Settling& s, params::SettlingParams& out) {
