@@ -256,14 +256,7 @@ grpc::Status fetch_artifact(v1::SimulationService::Stub& stub, const ServerOptio
   out.close();
   grpc::Status status = reader->Finish();
   if (!status.ok()) return status;
-  std::ifstream in(partial, std::ios::binary);
-  Sha256 hash;
-  std::vector<char> buffer(1 << 20);
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    hash.update(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
-  }
-  if (hash.hex() != sha256) {
+  if (sha256_file(partial) != sha256) {
     fs::remove(partial);
     return grpc::Status(grpc::StatusCode::DATA_LOSS, name + ": SHA-256 mismatch, download removed");
   }

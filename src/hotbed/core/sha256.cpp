@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <vector>
 
 namespace hotbed {
 namespace {
@@ -103,6 +105,19 @@ std::string sha256_hex(std::string_view bytes) {
   Sha256 s;
   s.update(bytes);
   return s.hex();
+}
+
+std::optional<std::string> sha256_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return std::nullopt;
+  Sha256 hash;
+  std::vector<char> buffer(1 << 20);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    hash.update(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
+  }
+  if (in.bad()) return std::nullopt;
+  return hash.hex();
 }
 
 }  // namespace hotbed

@@ -4,6 +4,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -29,5 +31,8 @@ class Sha256 {
 
 /// The SHA-256 of `bytes` as 64 lowercase hex digits.
 std::string sha256_hex(std::string_view bytes);
+
+/// The SHA-256 of a file's bytes, read in 1 MiB pieces; nullopt when it cannot be read.
+std::optional<std::string> sha256_file(const std::filesystem::path& file);
 
 }  // namespace hotbed

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -238,18 +237,10 @@ Result<std::filesystem::path> Runner::start_state_path() const {
 Status Runner::start_from_state() {
   auto path = start_state_path();
   if (!path.ok()) return path.error();
-  std::string digest;
-  {
-    std::ifstream in(*path, std::ios::binary);
-    if (!in)
-      return Error{"start_state: cannot read \"" + path->string() + "\"",
-                   {{"start_state", "no readable checkpoint at " + path->string()}}};
-    Sha256 hash;
-    std::vector<char> buffer(1 << 20);
-    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount())
-      hash.update(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
-    digest = hash.hex();
-  }
+  const std::optional<std::string> digest = sha256_file(*path);
+  if (!digest)
+    return Error{"start_state: cannot read \"" + path->string() + "\"",
+                 {{"start_state", "no readable checkpoint at " + path->string()}}};
   auto info = read_checkpoint(*path, state_);
   if (!info.ok()) return Error{"start_state: " + info.error().message};
   const long long described = params::described_particles(p_.insertion);
@@ -286,7 +277,7 @@ Status Runner::start_from_state() {
                 source_time, static_cast<long long>(source_step));
   const std::string source =
       (options_.start_state_source.empty() ? path->string() : options_.start_state_source) +
-      origin + digest;
+      origin + *digest;
   observer_.on_log("starting from " + source);
   io::RunInfo run_info{HOTBED_VERSION, options_.case_json, p_.seed, threads_, {}};
   run_info.start_state = source;
