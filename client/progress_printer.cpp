@@ -59,14 +59,16 @@ void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& 
                  "\"phase\":\"%s\",\"contacts\":%lld,\"wall_contacts\":%lld,"
                  "\"kinetic_energy_j\":%.6g,\"agglomerate_count\":%lld,"
                  "\"particles_in_agglomerates\":%lld,\"largest_agglomerate\":%lld,"
-                 "\"mean_particle_temperature_k\":%.6g,\"particle_steps_per_s\":%.4g%s}\n",
+                 "\"mean_particle_temperature_k\":%.6g,\"elutriated_spheres\":%lld,"
+                 "\"particle_steps_per_s\":%.4g%s}\n",
                  f.time, static_cast<long long>(p.step), static_cast<long long>(p.total_steps),
                  f.phase == 0 ? "SETTLING" : "RUNNING", static_cast<long long>(f.contacts),
                  static_cast<long long>(f.wall_contacts), f.kinetic_energy,
                  static_cast<long long>(f.agglomerate_count),
                  static_cast<long long>(f.particles_in_agglomerates),
                  static_cast<long long>(f.largest_agglomerate), f.mean_particle_temperature,
-                 p.particle_steps_per_second, bed_json(f).c_str());
+                 static_cast<long long>(f.elutriated_spheres), p.particle_steps_per_second,
+                 bed_json(f).c_str());
     std::fflush(out_);
     return;
   }

@@ -15,6 +15,7 @@
 #include "hotbed/case/case_json.h"
 #include "hotbed/case/case_loader.h"
 #include "hotbed/case/overrides.h"
+#include "hotbed/case/restart_check.h"
 #include "hotbed/case/start_state_check.h"
 #include "hotbed/case/to_params.h"
 #include "hotbed/core/json_quote.h"
@@ -81,6 +82,30 @@ void print_error(const Error& e, bool json) {
               hotbed::json_quote(e.message).c_str(), fields.c_str());
 }
 
+// A restart continues the checkpoint's own run: the same version, the same case but for what
+// a restart may change (casefile/restart_check.h).
+Status check_restart(const v1::CaseSpec& spec, const std::string& checkpoint) {
+  auto version = sim::checkpoint_version(checkpoint);
+  auto stored = sim::checkpoint_case_json(checkpoint);
+  if (!version.ok()) return Error{"--restart: " + version.error().message};
+  if (!stored.ok()) return Error{"--restart: " + stored.error().message};
+  if (*version != HOTBED_VERSION)
+    return Error{"--restart: " + checkpoint + " was written by hotbed " + *version +
+                     ", this is hotbed " + HOTBED_VERSION +
+                     "; a checkpoint continues only the engine that wrote it (run the case "
+                     "from its start, or with hotbed " +
+                     *version + ")",
+                 {{"restart", "written by hotbed " + *version}}};
+  std::vector<FieldError> differences =
+      casefile::restart_case_differences(spec, *stored, checkpoint);
+  if (differences.empty()) return {};
+  const std::size_t n = differences.size();
+  return Error{"--restart: the case differs from the run " + checkpoint + " continues in " +
+                   std::to_string(n) + (n == 1 ? " field" : " fields") +
+                   " (a restart may change only numerics.duration_s, output.* and name)",
+               std::move(differences)};
+}
+
 int run_case(const RunArgs& args) {
   auto spec = casefile::load_case(args.case_file);
   if (!spec.ok()) {
@@ -96,6 +121,12 @@ int run_case(const RunArgs& args) {
   if (!params.ok()) {
     print_error(params.error(), args.json);
     return 1;
+  }
+  if (!args.restart.empty()) {
+    if (Status s = check_restart(*spec, args.restart); !s.ok()) {
+      print_error(s.error(), args.json);
+      return 1;
+    }
   }
   if (args.restart.empty() && !params->start_state.checkpoint_path.empty()) {
     const std::string& from = params->start_state.checkpoint_path;

@@ -19,7 +19,9 @@
 
 #include "hotbed/case/case_loader.h"
 #include "hotbed/case/overrides.h"
+#include "hotbed/case/particle_file_content.h"
 #include "hotbed/case/to_params.h"
+#include "hotbed/case/utf8_fields.h"
 #include "hotbed/core/json_quote.h"
 #include "hotbed/core/sha256.h"
 #include "progress_printer.h"
@@ -69,6 +71,8 @@ void show_frame(ProgressPrinter& printer, const v1::StatsFrame& s) {
   f.largest_agglomerate = s.largest_agglomerate();
   f.mean_particle_temperature = s.mean_particle_temperature_k();
   f.max_particle_temperature = s.max_particle_temperature_k();
+  f.elutriated_spheres = s.elutriated_spheres();
+  f.elutriated_mass = s.elutriated_mass_kg();
   if (s.has_bed_height_m()) {
     stats::BedStats bed;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -218,10 +222,19 @@ struct CaseArgs {
   std::vector<std::string> overrides;
 };
 
+// The case as the server takes it: overrides applied, the particle file carried along.
 Result<v1::CaseSpec> load_with_overrides(const CaseArgs& args) {
   auto spec = casefile::load_case(args.case_file);
   if (!spec.ok()) return spec.error();
   if (Status s = casefile::apply_overrides(*spec, args.overrides); !s.ok()) return s.error();
+  if (Status s = casefile::embed_particle_file(*spec, fs::path(args.case_file).parent_path());
+      !s.ok())
+    return s.error();
+  // What protobuf cannot send is refused here, naming the field, not by a server that never
+  // sees the request.
+  if (auto bad = casefile::utf8_field_errors(*spec); !bad.empty())
+    return Error{args.case_file + ": " + bad.front().field + " " + bad.front().message,
+                 std::move(bad)};
   return spec;
 }
 
@@ -626,14 +639,16 @@ void add_server_commands(CLI::App& app, int& exit_code) {
         std::printf("error: %s: %s\n", v.field().c_str(), v.description().c_str());
       for (const auto& w : response.warnings())
         std::printf("warning: %s: %s\n", w.field().c_str(), w.description().c_str());
+      // A case that cannot run has no cost to speak of.
       const auto& e = response.estimate();
-      std::printf(
-          "%lld particles, %lld DEM steps, %.3g particle-steps, about %s at %.3g "
-          "particle-steps/s%s\n",
-          static_cast<long long>(e.particles()), static_cast<long long>(e.dem_steps()),
-          static_cast<double>(e.particle_steps()),
-          format_duration(e.wall_seconds_estimate()).c_str(), e.throughput_particle_steps_per_s(),
-          (" (" + e.estimate_basis() + ")").c_str());
+      if (response.violations().empty() && response.has_estimate())
+        std::printf(
+            "%lld particles, %lld DEM steps, %.3g particle-steps, about %s at %.3g "
+            "particle-steps/s%s\n",
+            static_cast<long long>(e.particles()), static_cast<long long>(e.dem_steps()),
+            static_cast<double>(e.particle_steps()),
+            format_duration(e.wall_seconds_estimate()).c_str(), e.throughput_particle_steps_per_s(),
+            (" (" + e.estimate_basis() + ")").c_str());
     }
     exit_code = response.violations().empty() ? 0 : 1;
   });

@@ -11,6 +11,8 @@ namespace hotbed::cli {
 
 namespace {
 
+// Every code by its gRPC name, so that a user can tell a server bug (INTERNAL) from a server
+// too old for the call (UNIMPLEMENTED).
 const char* code_name(grpc::StatusCode code) {
   switch (code) {
     case grpc::StatusCode::OK:
@@ -37,8 +39,18 @@ const char* code_name(grpc::StatusCode code) {
       return "UNAVAILABLE";
     case grpc::StatusCode::UNAUTHENTICATED:
       return "UNAUTHENTICATED";
-    default:
-      return "ERROR";
+    case grpc::StatusCode::UNKNOWN:
+      return "UNKNOWN";
+    case grpc::StatusCode::ABORTED:
+      return "ABORTED";
+    case grpc::StatusCode::UNIMPLEMENTED:
+      return "UNIMPLEMENTED";
+    case grpc::StatusCode::INTERNAL:
+      return "INTERNAL";
+    case grpc::StatusCode::DATA_LOSS:
+      return "DATA_LOSS";
+    default:  // a number gRPC does not define
+      return "UNKNOWN";
   }
 }
 

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(cmake g++ make clang-format git openssl libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler
           libeigen3-dev libhdf5-dev libspdlog-dev libgtest-dev libcli11-dev libsqlitecpp-dev
           libbenchmark-dev python3-grpcio python3-protobuf python3-h5py python3-numpy
-          python3-matplotlib)
+          python3-matplotlib python3-venv python3-pip)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

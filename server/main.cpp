@@ -231,18 +231,27 @@ int main(int argc, char** argv) {
   app.add_option("--tls-cert", flags.tls_cert, "PEM certificate chain")->check(CLI::ExistingFile);
   app.add_option("--tls-key", flags.tls_key, "PEM private key")->check(CLI::ExistingFile);
   app.add_option("--max-particles", flags.limits.max_particles, "spheres per case; 0: no limit")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--max-simulated-time", flags.limits.max_simulated_time_s,
                  "settling plus duration per case [s]; 0: no limit")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--max-dem-steps", flags.limits.max_dem_steps,
+                 "DEM steps of settling plus duration per case; 0: no limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--max-cells", flags.limits.max_cells, "gas cells per case; 0: no limit")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--max-output-bytes", flags.limits.max_output_bytes,
                  "estimated artifact bytes per case; 0: no limit")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--max-queued-jobs", flags.limits.max_queued_jobs,
                  "jobs QUEUED at once; 0: no limit")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--heartbeat", flags.heartbeat_s, "idle WatchJob heartbeat interval [s]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -1,9 +1,10 @@
-# One executable per test file; the folder is the CTest label (unit, physics, service, slow).
+# One executable per test file; the folder is the CTest label (unit, physics, service,
+# reliability, slow).
 # A file named <module>_<what>.cpp links only hotbed_<module> (so a module's tests build
 # without the rest); any other name links the whole engine. proto_<what>.cpp also links
 # hotbed_grpc; server_<what>.cpp links hotbed_server_core.
 find_package(GTest REQUIRED)
-foreach(tier unit physics service slow)
+foreach(tier unit physics service reliability slow)
   file(GLOB tier_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/*.cpp)
   foreach(source ${tier_sources})
     get_filename_component(stem ${source} NAME_WE)
@@ -31,9 +32,7 @@ foreach(tier unit physics service slow)
     endif()
     target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-    target_compile_definitions(${target} PRIVATE
-      HOTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      HOTBED_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    target_compile_definitions(${target} PRIVATE HOTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     add_test(NAME ${tier}.${stem} COMMAND ${target})
     set_tests_properties(${tier}.${stem} PROPERTIES LABELS ${tier}
                          ENVIRONMENT "OMP_NUM_THREADS=2")
@@ -101,12 +100,35 @@ if(TARGET hotbed_python_stubs)
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${HOTBED_PYTHON_DIR}")
 endif()
 
+# The reliability suite beyond the C++ tests (tests/reliability/): particle-file cases through a
+# real server, from the CLI and the Python client.
+if(TARGET hotbed_python_stubs)
+  add_test(NAME reliability.particle_file_jobs
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_particle_file_jobs.py
+                   $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed>)
+  set_tests_properties(reliability.particle_file_jobs PROPERTIES
+    LABELS reliability TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${CMAKE_CURRENT_SOURCE_DIR}/support:${HOTBED_PYTHON_DIR}")
+  # Hundreds of malformed cases through validate, submit and a local run (about 30 s).
+  add_test(NAME reliability.malformed_cases
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_malformed_cases.py
+                   $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed>)
+  set_tests_properties(reliability.malformed_cases PROPERTIES
+    LABELS reliability TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${CMAKE_CURRENT_SOURCE_DIR}/support:${HOTBED_PYTHON_DIR}")
+endif()
+
 # The study's report (python3 -m hotbed.report) on small results files written here.
 add_test(NAME unit.study_report
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_study_report.py)
 set_tests_properties(unit.study_report PROPERTIES
   LABELS unit TIMEOUT 120
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python")
+
+# The README's install lines for the Python package, run as written (a few seconds).
+add_test(NAME unit.python_install_as_documented
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/python_install_as_documented.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(unit.python_install_as_documented PROPERTIES LABELS unit TIMEOUT 300)
 
 # The per-ISA kernel objects export only their namespaced entry point (a leaked inline
 # function with wide instructions would break the binary on older CPUs).

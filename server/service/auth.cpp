@@ -43,16 +43,24 @@ Result<Authenticator> Authenticator::from_text(std::string_view text, const std:
     const std::size_t gap = line.find_first_of(" \t");
     const std::string field = source + ":" + std::to_string(line_number);
     if (gap == std::string_view::npos) {
-      errors.push_back({field, "must be `token identity`, got one word"});
+      errors.push_back({field, "must be `token identity [read-only]`, got one word"});
       continue;
     }
     const std::string_view token = line.substr(0, gap);
-    const std::string_view identity = trim(line.substr(gap));
-    if (identity.find_first_of(" \t") != std::string_view::npos) {
-      errors.push_back({field, "must be `token identity`, got more than two words"});
-      continue;
+    std::string_view identity = trim(line.substr(gap));
+    bool read_only = false;
+    if (const std::size_t next = identity.find_first_of(" \t"); next != std::string_view::npos) {
+      const std::string_view role = trim(identity.substr(next));
+      identity = identity.substr(0, next);
+      if (role != "read-only") {
+        errors.push_back({field, "must be `token identity [read-only]`, got role \"" +
+                                     std::string(role.substr(0, 64)) + "\""});
+        continue;
+      }
+      read_only = true;
     }
-    if (!auth.identities_.emplace(std::string(token), std::string(identity)).second) {
+    if (!auth.identities_.emplace(std::string(token), Holder{std::string(identity), read_only})
+             .second) {
       errors.push_back({field, "repeats a token of an earlier line"});
     }
   }
@@ -61,19 +69,31 @@ Result<Authenticator> Authenticator::from_text(std::string_view text, const std:
   return auth;
 }
 
-std::optional<std::string> Authenticator::identify(
+const Authenticator::Holder* Authenticator::find(
     std::optional<std::string_view> authorization) const {
-  if (!requires_tokens_) return std::string(kLocalIdentity);
-  if (!authorization) return std::nullopt;
+  if (!authorization) return nullptr;
   constexpr std::string_view kBearer = "Bearer ";
   std::string_view value = trim(*authorization);
   if (value.size() <= kBearer.size() || value.substr(0, kBearer.size()) != kBearer) {
-    return std::nullopt;
+    return nullptr;
   }
   value = trim(value.substr(kBearer.size()));
   const auto it = identities_.find(value);
-  if (it == identities_.end()) return std::nullopt;
-  return it->second;
+  return it == identities_.end() ? nullptr : &it->second;
+}
+
+std::optional<std::string> Authenticator::identify(
+    std::optional<std::string_view> authorization) const {
+  if (!requires_tokens_) return std::string(kLocalIdentity);
+  const Holder* holder = find(authorization);
+  if (!holder) return std::nullopt;
+  return holder->identity;
+}
+
+bool Authenticator::may_write(std::optional<std::string_view> authorization) const {
+  if (!requires_tokens_) return true;
+  const Holder* holder = find(authorization);
+  return holder && !holder->read_only;
 }
 
 bool is_loopback_address(std::string_view address) {

@@ -1,8 +1,10 @@
 #pragma once
 // Who is calling (DESIGN.md §5, service.proto's file comment). A tokens file holds one
-// `token identity` pair per line (`#` starts a comment); a caller presents its token as the
-// `authorization: Bearer <token>` metadata entry. A loopback server without a tokens file
-// treats every caller as the one local identity.
+// `token identity [read-only]` entry per line (`#` starts a comment); a caller presents its
+// token as the `authorization: Bearer <token>` metadata entry. A read-only token (for a
+// dashboard) reads its identity's jobs but may not submit, cancel or delete them. A loopback
+// server without a tokens file treats every caller as the one local identity, with every
+// right.
 
 #include <filesystem>
 #include <map>
@@ -36,12 +38,22 @@ class Authenticator {
   /// without tokens; with tokens the token's identity, or nullopt when missing or unknown.
   std::optional<std::string> identify(std::optional<std::string_view> authorization) const;
 
+  /// Whether the caller of that `authorization` may change jobs (submit, cancel, delete):
+  /// false for a read-only token and for one that identify() refuses.
+  bool may_write(std::optional<std::string_view> authorization) const;
+
   /// How many tokens are known.
   std::size_t token_count() const { return identities_.size(); }
 
  private:
+  struct Holder {
+    std::string identity;
+    bool read_only = false;
+  };
+  const Holder* find(std::optional<std::string_view> authorization) const;
+
   bool requires_tokens_ = false;
-  std::map<std::string, std::string, std::less<>> identities_;  ///< token → identity
+  std::map<std::string, Holder, std::less<>> identities_;  ///< token → who holds it
 };
 
 /// Whether a `HOST:PORT` listen address binds only the loopback interface: 127.0.0.0/8,

@@ -17,12 +17,17 @@
 namespace hotbed::server {
 
 /// The case limits of ServerLimits (service.proto); 0 means no limit.
+// The defaults bound what one machine can hold and finish (docs/operations.md): 10⁶ spheres
+// is 0.4 GB of engine memory and 200 times the paper's bed; 10⁹ DEM steps is 500 s of the
+// paper's bed at its step of 5e-7 s, about a year on one core at 1e7 particle-steps/s.
+// An operator sets any of them per server; 0 lifts a limit.
 struct CaseLimits {
-  std::int64_t max_particles = 0;     ///< spheres in one case [-]
-  double max_simulated_time_s = 0.0;  ///< settling plus duration [s]
-  std::int64_t max_cells = 0;         ///< gas cells, cells_x × cells_z [-]
-  std::int64_t max_output_bytes = 0;  ///< estimated size of a job's artifacts [bytes]
-  int max_queued_jobs = 0;            ///< jobs QUEUED at once, over every identity [-]
+  std::int64_t max_particles = 1'000'000;           ///< spheres in one case [-]
+  double max_simulated_time_s = 1000.0;             ///< settling plus duration [s]
+  std::int64_t max_dem_steps = 1'000'000'000;       ///< DEM steps of settling plus duration [-]
+  std::int64_t max_cells = 1'000'000;               ///< gas cells, cells_x × cells_z [-]
+  std::int64_t max_output_bytes = 100'000'000'000;  ///< estimated size of a job's artifacts
+  int max_queued_jobs = 10'000;  ///< jobs QUEUED at once, over every identity [-]
 };
 
 /// The throughput assumed while nothing has been measured and the cost model is not calibrated

@@ -20,6 +20,14 @@ std::int64_t now_ms() {
       .count();
 }
 
+void copy_progress(const JobProgress& progress, v1::JobProgress& out) {
+  out.set_step(progress.step);
+  out.set_total_steps(progress.total_steps);
+  out.set_simulated_time_s(progress.simulated_time_s);
+  out.set_end_time_s(progress.end_time_s);
+  out.set_particle_steps_per_s(progress.particle_steps_per_s);
+}
+
 v1::Job to_proto(const JobRecord& r, bool full, int queue_position) {
   v1::Job job;
   job.set_id(r.id);
@@ -31,11 +39,7 @@ v1::Job to_proto(const JobRecord& r, bool full, int queue_position) {
   set_time(job.mutable_create_time(), r.created_ms);
   if (r.started_ms) set_time(job.mutable_start_time(), *r.started_ms);
   if (r.ended_ms) set_time(job.mutable_end_time(), *r.ended_ms);
-  auto* p = job.mutable_progress();
-  p->set_step(r.progress.step);
-  p->set_total_steps(r.progress.total_steps);
-  p->set_simulated_time_s(r.progress.simulated_time_s);
-  p->set_end_time_s(r.progress.end_time_s);
+  copy_progress(r.progress, *job.mutable_progress());
   job.set_queue_position(r.state == JobState::kQueued ? queue_position : 0);
   if (r.state == JobState::kFailed) {
     job.set_error_message(r.error.empty() ? r.message : r.error);

@@ -19,6 +19,9 @@ inline constexpr std::string_view kServiceStateEventKind = "state";
 /// `queue_position` is 1 for the next QUEUED job to start, 0 when not queued.
 v1::Job to_proto(const JobRecord& record, bool full, int queue_position = 0);
 
+/// The stored progress of a job into its message.
+void copy_progress(const JobProgress& progress, v1::JobProgress& out);
+
 /// A stored event as the message WatchJob sends: the payload parsed as a v1::JobEvent, its
 /// seq the store's and its time the store's where the payload has none. nullopt when the
 /// payload is not a JobEvent.

@@ -2,6 +2,7 @@
 
 #include "google/rpc/error_details.pb.h"
 #include "google/rpc/status.pb.h"
+#include "hotbed/core/utf8.h"
 #include "server/store/job_store.h"
 
 namespace hotbed::server {
@@ -18,7 +19,17 @@ grpc::Status with_detail(grpc::StatusCode code, const std::string& message,
   return grpc::Status(code, message, status.SerializeAsString());
 }
 
-std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+// A client's text in quotes, cut after 64 bytes: an error must fit in gRPC's metadata (8 KiB)
+// however long the id a client sent.
+// Cut before any byte that is not UTF-8, which a proto string may not carry.
+std::string quoted(const std::string& s) {
+  constexpr std::size_t kShown = 64;
+  std::string shown = s.substr(0, kShown);
+  if (const auto bad = first_invalid_utf8(shown)) shown.resize(*bad);
+  if (shown.size() == s.size()) return "\"" + s + "\"";
+  // A sequence cut at the end is not an error of the client's; only say the bytes it sent.
+  return "\"" + shown + "…\" (" + std::to_string(s.size()) + " bytes)";
+}
 
 }  // namespace
 

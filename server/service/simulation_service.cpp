@@ -138,6 +138,16 @@ grpc::Status SimulationService::identify(grpc::CallbackServerContext* context,
   return grpc::Status::OK;
 }
 
+grpc::Status SimulationService::identify_writer(grpc::CallbackServerContext* context,
+                                                std::string& identity,
+                                                std::string_view action) const {
+  if (grpc::Status status = identify(context, identity); !status.ok()) return status;
+  if (auth_.may_write(metadata(context, "authorization"))) return grpc::Status::OK;
+  return grpc::Status(
+      grpc::StatusCode::PERMISSION_DENIED,
+      "the token of " + identity + " is read-only: it may not " + std::string(action) + " jobs");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Unary calls
 
@@ -145,7 +155,7 @@ grpc::ServerUnaryReactor* SimulationService::SubmitJob(grpc::CallbackServerConte
                                                        const v1::SubmitJobRequest* request,
                                                        v1::Job* response) {
   std::string owner;
-  grpc::Status status = identify(context, owner);
+  grpc::Status status = identify_writer(context, owner, "submit");
   if (status.ok()) status = submit(owner, *request, *response);
   return finish_unary(context->DefaultReactor(), status);
 }
@@ -374,7 +384,7 @@ grpc::ServerUnaryReactor* SimulationService::CancelJob(grpc::CallbackServerConte
                                                        const v1::CancelJobRequest* request,
                                                        v1::Job* response) {
   std::string owner;
-  grpc::Status status = identify(context, owner);
+  grpc::Status status = identify_writer(context, owner, "cancel");
   if (status.ok()) status = check_job_id(request->job_id());
   if (status.ok()) status = cancel(owner, request->job_id(), *response);
   return finish_unary(context->DefaultReactor(), status);
@@ -409,7 +419,7 @@ grpc::ServerUnaryReactor* SimulationService::DeleteJob(grpc::CallbackServerConte
                                                        const v1::DeleteJobRequest* request,
                                                        v1::DeleteJobResponse*) {
   std::string owner;
-  grpc::Status status = identify(context, owner);
+  grpc::Status status = identify_writer(context, owner, "delete");
   if (status.ok()) status = check_job_id(request->job_id());
   if (status.ok()) status = remove(owner, *request);
   return finish_unary(context->DefaultReactor(), status);
@@ -539,6 +549,7 @@ grpc::Status SimulationService::info(const std::string& identity, v1::ServerInfo
   limits->set_max_cells(l.max_cells);
   limits->set_max_output_bytes(l.max_output_bytes);
   limits->set_max_queued_jobs(l.max_queued_jobs);
+  limits->set_max_dem_steps(l.max_dem_steps);
   *response.mutable_start_time() = google::protobuf::util::TimeUtil::MillisecondsToTimestamp(
       std::chrono::duration_cast<std::chrono::milliseconds>(start_time_.time_since_epoch())
           .count());

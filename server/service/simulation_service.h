@@ -58,6 +58,9 @@ class SimulationService final : public v1::SimulationService::CallbackService {
  private:
   /// The caller's identity, or the UNAUTHENTICATED / UNAVAILABLE status to answer with.
   grpc::Status identify(grpc::CallbackServerContext* context, std::string& identity) const;
+  /// identify(), and PERMISSION_DENIED for a read-only token, naming `action` ("submit").
+  grpc::Status identify_writer(grpc::CallbackServerContext* context, std::string& identity,
+                               std::string_view action) const;
 
   grpc::Status submit(const std::string& owner, const v1::SubmitJobRequest& request,
                       v1::Job& response);

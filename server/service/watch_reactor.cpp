@@ -213,11 +213,7 @@ void WatchReactor::on_heartbeat_timer() {
           google::protobuf::util::TimeUtil::MillisecondsToTimestamp(now_ms());
       auto* beat = current_.mutable_heartbeat();
       beat->set_state(to_proto(job->state));
-      auto* p = beat->mutable_progress();
-      p->set_step(job->progress.step);
-      p->set_total_steps(job->progress.total_steps);
-      p->set_simulated_time_s(job->progress.simulated_time_s);
-      p->set_end_time_s(job->progress.end_time_s);
+      copy_progress(job->progress, *beat->mutable_progress());
       writing_ = true;
       write = true;
       last_write_ = Clock::now();

@@ -23,7 +23,7 @@ namespace {
 
 // One entry per schema version; entry i takes the database from version i to i + 1. Released
 // entries are never edited: a change of layout is a new entry at the end.
-constexpr std::array<const char*, 2> kMigrations = {
+constexpr std::array<const char*, 3> kMigrations = {
     R"sql(
 CREATE TABLE jobs (
   ord INTEGER PRIMARY KEY AUTOINCREMENT,  -- creation order: list() pages, the queue's order
@@ -63,6 +63,10 @@ CREATE TABLE job_events (
     // 2: the job whose final state this one starts from (CaseSpec.start_state.job_id).
     R"sql(
 ALTER TABLE jobs ADD COLUMN start_job_id TEXT NOT NULL DEFAULT '';
+)sql",
+    // 3: the engine's throughput of a RUNNING job at its last progress report.
+    R"sql(
+ALTER TABLE jobs ADD COLUMN particle_steps_per_s REAL NOT NULL DEFAULT 0;
 )sql"};
 
 constexpr std::size_t kMaxShortField = 256;  // request_id, name, label keys and values [bytes]
@@ -161,12 +165,15 @@ std::optional<std::int64_t> decode_page_token(const std::string& token) {
   return static_cast<std::int64_t>(ord);
 }
 
-// Job columns in the order read_job() reads them; list() leaves the case out.
+// Job columns in the order read_job() reads them; list() leaves the case out and reads the
+// ord after them, at index kJobColumnCount.
+constexpr int kJobColumnCount = 20;
+
 std::string job_columns(bool with_case) {
   return std::string("id, request_id, owner, name, labels, state, ") +
          (with_case ? "case_json" : "''") +
          ", case_hash, created_ms, started_ms, ended_ms, message, error, step, total_steps, "
-         "simulated_time_s, end_time_s, attempts, cancel_requested";
+         "simulated_time_s, end_time_s, attempts, cancel_requested, particle_steps_per_s";
 }
 
 std::optional<std::int64_t> optional_int(const SQLite::Column& c) {
@@ -237,6 +244,7 @@ struct JobStore::Impl {
     r.progress.end_time_s = q.getColumn(16).getDouble();
     r.attempts = q.getColumn(17).getInt();
     r.cancel_requested = q.getColumn(18).getInt() != 0;
+    r.progress.particle_steps_per_s = q.getColumn(kJobColumnCount - 1).getDouble();
     return r;
   }
 
@@ -454,7 +462,7 @@ StoreResult<JobPage> JobStore::list(const std::string& owner, const ListFilter& 
         break;
       }
       page.jobs.push_back(impl_->read_job(q));
-      last_ord = q.getColumn(19).getInt64();
+      last_ord = q.getColumn(kJobColumnCount).getInt64();
     }
     return page;
   });
@@ -620,6 +628,10 @@ StoreStatus JobStore::update_progress(const std::string& id, const JobProgress& 
       errors.push_back(
           {"progress.end_time_s", "must be >= 0, got " + std::to_string(progress.end_time_s)});
     }
+    if (!(progress.particle_steps_per_s >= 0.0)) {
+      errors.push_back({"progress.particle_steps_per_s",
+                        "must be >= 0, got " + std::to_string(progress.particle_steps_per_s)});
+    }
     if (!errors.empty()) return invalid(std::move(errors));
     SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
     auto job = impl_->find(id);
@@ -630,12 +642,13 @@ StoreStatus JobStore::update_progress(const std::string& id, const JobProgress& 
     }
     SQLite::Statement q(impl_->db,
                         "UPDATE jobs SET step = ?, total_steps = ?, simulated_time_s = ?, "
-                        "end_time_s = ? WHERE id = ?");
+                        "end_time_s = ?, particle_steps_per_s = ? WHERE id = ?");
     q.bind(1, progress.step);
     q.bind(2, progress.total_steps);
     q.bind(3, progress.simulated_time_s);
     q.bind(4, progress.end_time_s);
-    q.bind(5, id);
+    q.bind(5, progress.particle_steps_per_s);
+    q.bind(6, id);
     q.exec();
     txn.commit();
     return {};

@@ -45,10 +45,11 @@ struct SubmitSpec {
 
 /// Where a running job stands; written by its worker after each stats frame.
 struct JobProgress {
-  std::int64_t step = 0;          ///< DEM steps done
-  std::int64_t total_steps = 0;   ///< DEM steps of the whole case
-  double simulated_time_s = 0.0;  ///< [s]
-  double end_time_s = 0.0;        ///< [s]
+  std::int64_t step = 0;              ///< DEM steps done
+  std::int64_t total_steps = 0;       ///< DEM steps of the whole case
+  double simulated_time_s = 0.0;      ///< [s]
+  double end_time_s = 0.0;            ///< [s]
+  double particle_steps_per_s = 0.0;  ///< the engine's throughput so far in this attempt
 };
 
 /// One job as stored.

@@ -66,6 +66,8 @@ v1::JobEvent frame_event(const stats::FrameStats& frame, const v1::JobProgress& 
   f->set_contacts(frame.contacts);
   f->set_wall_contacts(frame.wall_contacts);
   f->set_kinetic_energy_j(frame.kinetic_energy);
+  f->set_elutriated_spheres(frame.elutriated_spheres);
+  f->set_elutriated_mass_kg(frame.elutriated_mass);
   if (frame.bridges) f->set_bridges(*frame.bridges);
   if (frame.defluidization) f->set_defluidization_index(frame.defluidization->index);
   if (frame.gas_outlet_temperature) f->set_gas_outlet_temperature_k(*frame.gas_outlet_temperature);

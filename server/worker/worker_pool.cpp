@@ -198,6 +198,7 @@ class JobObserver : public sim::Observer {
     p.total_steps = last_.total_steps;
     p.simulated_time_s = last_.time;
     p.end_time_s = last_.end_time;
+    p.particle_steps_per_s = last_.particle_steps_per_second;
     channel_.progress(p);
     last_write_ = now;
     progress_written_ = true;

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """`hotbed run` end to end: the results-file contract of DESIGN.md §4, the XDMF index,
-JSON output and exit codes, field-path errors for a bad case, and a restart through the CLI.
+JSON output and exit codes, field-path errors for a bad case, and a restart through the CLI
+(refused when the case or the version differs from the checkpoint's run).
 
 usage: test_hotbed_run.py HOTBED_BINARY SOURCE_DIR
 """
@@ -151,6 +152,31 @@ class Restart(unittest.TestCase):
                     np.testing.assert_array_equal(a["timeseries"][name][:],
                                                   b["timeseries"][name][:])
                 self.assertEqual(sorted(a["snapshots"]), sorted(b["snapshots"]))
+
+
+    def test_a_restart_with_another_case_is_refused_naming_the_fields(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            split = os.path.join(tmp, "split")
+            half = run("run", TWO_SPHERES, "-o", split, "--threads", "1",
+                       "--set", "numerics.duration_s=0.0015")
+            self.assertEqual(half.returncode, 0, half.stderr)
+            checkpoint = os.path.join(split, "checkpoint.h5")
+            other = run("run", TWO_SPHERES, "-o", split, "--threads", "1", "--json",
+                        "--restart", checkpoint, "--set", "contact.restitution=0.5",
+                        "--set", "seed=9", "--set", "output.stats_interval_s=2e-5")
+            self.assertEqual(other.returncode, 1, other.stdout)
+            error = json.loads(other.stdout.splitlines()[-1])
+            fields = {f["field"]: f["message"] for f in error["fields"]}
+            self.assertEqual(set(fields), {"contact.restitution", "seed"}, error)
+            self.assertIn("is 0.5, the checkpoint's run had", fields["contact.restitution"])
+            self.assertIn("is 9, the checkpoint's run had", fields["seed"])
+            self.assertIn("2 fields", error["message"])
+            with h5py.File(checkpoint, "r+") as f:  # as if written by another build
+                f.attrs["hotbed_version"] = "0.0.1"
+            older = run("run", TWO_SPHERES, "-o", split, "--threads", "1",
+                        "--restart", checkpoint)
+            self.assertEqual(older.returncode, 1)
+            self.assertIn("written by hotbed 0.0.1", older.stderr)
 
 
 if __name__ == "__main__":

@@ -16,7 +16,7 @@ TEST(Settling, ReferenceBedPacksToSixCentimetres) {
   std::printf("bed height %.4f m, top sphere %.4f m, KE %.3e J, contacts/sphere %.2f\n", bed.height,
               bed.top, bed.kinetic_energy, bed.contacts_per_sphere);
   EXPECT_NEAR(bed.height, 0.06, 0.006);
-  // LAMMPS settled the same bed with the same contact law to 0.0646 m (shared/bench/packed.data,
+  // LAMMPS settled the same bed with the same contact law to 0.0646 m (tests/data/packed.data,
   // twice its mean centre height); the two codes must agree within 3 %.
   EXPECT_NEAR(bed.height, 0.0646, 0.03 * 0.0646);
   EXPECT_LT(bed.top, 0.08) << "every sphere has come to the bed";

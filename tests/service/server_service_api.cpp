@@ -228,6 +228,23 @@ TEST(ServerService, SubmitQueuesAndGetReturnsTheJob) {
   EXPECT_EQ(got.case_spec().particles().species(0).count(), 20);
 }
 
+// A megabyte of job id is an INVALID_ARGUMENT that quotes only its start, not a status too
+// large for gRPC's metadata (which the client would see as INTERNAL).
+TEST(ServerService, AHugeJobIdIsRefusedWithAShortMessage) {
+  Server s;
+  v1::GetJobRequest r;
+  r.set_job_id("j-" + std::string(1 << 20, 'a'));
+  v1::Job got;
+  auto c = context();
+  const grpc::Status status = s.stub().GetJob(c.get(), r, &got);
+  ASSERT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << status.error_message();
+  EXPECT_TRUE(names_field(bad_request_of(status), "job_id"));
+  const auto violations = bad_request_of(status).field_violations();
+  ASSERT_FALSE(violations.empty());
+  EXPECT_LT(violations[0].description().size(), 300u) << violations[0].description();
+  EXPECT_NE(violations[0].description().find("(1048578 bytes)"), std::string::npos);
+}
+
 TEST(ServerService, SubmitIsIdempotentByRequestId) {
   Server s;
   v1::Job a, b, c;
@@ -278,6 +295,38 @@ TEST(ServerService, ServerLimitsAndQueueFull) {
   Server q("", queue);
   ASSERT_TRUE(submit(q, small_case(), job).ok());
   EXPECT_EQ(submit(q, small_case(), job).error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+}
+
+// A server started without limits given still refuses the absurd (defaults, case_check.h):
+// each refusal names the limit, and ServerInfo lists them.
+TEST(ServerService, DefaultLimitsRefuseAbsurdCasesNamingTheLimit) {
+  Server s;
+  const auto refused_by = [&](v1::CaseSpec spec, const std::string& limit) {
+    v1::Job job;
+    const grpc::Status status = submit(s, spec, job);
+    EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << limit;
+    EXPECT_NE(status.error_message().find(limit), std::string::npos)
+        << limit << ": " << status.error_message();
+  };
+  v1::CaseSpec many = small_case();  // 2 million spheres in a bed of 10 m × 10 m: they fit
+  many.mutable_geometry()->set_width_m(10.0);
+  many.mutable_geometry()->set_height_m(10.0);
+  many.mutable_particles()->mutable_species(0)->set_count(2'000'000);
+  refused_by(many, "max_particles");
+  v1::CaseSpec long_run = small_case();  // (1e300 s is refused as uncountable steps)
+  long_run.mutable_numerics()->set_duration_s(5000.0);
+  refused_by(long_run, "max_simulated_time_s");
+  v1::CaseSpec tiny_step = small_case();
+  tiny_step.mutable_numerics()->set_dem_time_step_s(1e-12);
+  tiny_step.mutable_numerics()->set_cfd_time_step_s(1e-12);
+  refused_by(tiny_step, "max_dem_steps");
+
+  grpc::ClientContext c;
+  v1::ServerInfo info;
+  ASSERT_TRUE(s.stub().GetServerInfo(&c, v1::GetServerInfoRequest(), &info).ok());
+  EXPECT_EQ(info.limits().max_particles(), 1'000'000);
+  EXPECT_EQ(info.limits().max_dem_steps(), 1'000'000'000);
+  EXPECT_EQ(info.limits().max_simulated_time_s(), 1000.0);
 }
 
 TEST(ServerService, QueuedJobsKnowTheirPlaceInTheSharedQueue) {
@@ -333,6 +382,53 @@ TEST(ServerService, JobsAreInvisibleToOtherIdentities) {
   EXPECT_EQ(info.queue_depth(), 1);
   EXPECT_EQ(info.threads(), 4);
   EXPECT_EQ(info.version(), HOTBED_VERSION);
+}
+
+// Three tokens: alice, bob and alice's read-only dashboard. The dashboard sees alice's jobs and
+// nothing of bob's, and may not change anything: PERMISSION_DENIED on submit, cancel and delete,
+// with the job as it was.
+TEST(ServerService, AReadOnlyTokenReadsItsIdentitysJobsAndChangesNothing) {
+  Server s("tok-a alice\ntok-b bob\ntok-d alice read-only\n");
+  v1::Job alices, bobs, got;
+  ASSERT_TRUE(submit(s, small_case(), alices, "", "tok-a").ok());
+  ASSERT_TRUE(submit(s, small_case(), bobs, "", "tok-b").ok());
+
+  v1::GetJobRequest get;
+  get.set_job_id(alices.id());
+  auto c1 = context("tok-d");
+  ASSERT_TRUE(s.stub().GetJob(c1.get(), get, &got).ok());
+  EXPECT_EQ(got.owner(), "alice");
+  get.set_job_id(bobs.id());
+  auto c2 = context("tok-d");
+  EXPECT_EQ(s.stub().GetJob(c2.get(), get, &got).error_code(), grpc::StatusCode::NOT_FOUND);
+  v1::ListJobsRequest list;
+  v1::ListJobsResponse listed;
+  auto c3 = context("tok-d");
+  ASSERT_TRUE(s.stub().ListJobs(c3.get(), list, &listed).ok());
+  ASSERT_EQ(listed.jobs_size(), 1);
+  EXPECT_EQ(listed.jobs(0).id(), alices.id());
+
+  v1::Job refused;
+  const grpc::Status submitted = submit(s, small_case(), refused, "", "tok-d");
+  EXPECT_EQ(submitted.error_code(), grpc::StatusCode::PERMISSION_DENIED);
+  EXPECT_NE(submitted.error_message().find("read-only"), std::string::npos);
+  v1::CancelJobRequest cancel;
+  cancel.set_job_id(alices.id());
+  auto c4 = context("tok-d");
+  EXPECT_EQ(s.stub().CancelJob(c4.get(), cancel, &got).error_code(),
+            grpc::StatusCode::PERMISSION_DENIED);
+  v1::DeleteJobRequest del;
+  del.set_job_id(alices.id());
+  del.set_force(true);
+  v1::DeleteJobResponse deleted;
+  auto c5 = context("tok-d");
+  EXPECT_EQ(s.stub().DeleteJob(c5.get(), del, &deleted).error_code(),
+            grpc::StatusCode::PERMISSION_DENIED);
+  get.set_job_id(alices.id());
+  auto c6 = context("tok-a");
+  ASSERT_TRUE(s.stub().GetJob(c6.get(), get, &got).ok()) << "the job is still there";
+  EXPECT_EQ(got.state(), v1::JOB_STATE_QUEUED);
+  EXPECT_EQ(s.submits(), 2);
 }
 
 TEST(ServerService, CancelAndDelete) {
@@ -667,11 +763,19 @@ TEST(ServerService, TokensFileFormat) {
   EXPECT_FALSE(ok->identify("tok-a"));
   EXPECT_FALSE(ok->identify(std::nullopt));
   EXPECT_EQ(Authenticator::local().identify(std::nullopt), std::optional<std::string>("local"));
+  EXPECT_TRUE(Authenticator::local().may_write(std::nullopt));
+  auto roles = Authenticator::from_text("tok-a alice\ntok-r alice read-only\n", "f");
+  ASSERT_TRUE(roles.ok());
+  EXPECT_EQ(roles->identify("Bearer tok-r"), std::optional<std::string>("alice"));
+  EXPECT_TRUE(roles->may_write("Bearer tok-a"));
+  EXPECT_FALSE(roles->may_write("Bearer tok-r"));
+  EXPECT_FALSE(roles->may_write("Bearer tok-unknown"));
 
-  auto bad = Authenticator::from_text("lonely\ntok a b\ntok-x x\ntok-x y\n", "f");
+  auto bad = Authenticator::from_text("lonely\ntok a admin\ntok-x x\ntok-x y\n", "f");
   ASSERT_FALSE(bad.ok());
   ASSERT_EQ(bad.error().fields.size(), 3u);
   EXPECT_EQ(bad.error().fields[0].field, "f:1");
+  EXPECT_NE(bad.error().fields[1].message.find("role \"admin\""), std::string::npos);
   EXPECT_EQ(bad.error().fields[2].field, "f:4");
   EXPECT_FALSE(Authenticator::from_text("# nothing\n", "f").ok());
 }

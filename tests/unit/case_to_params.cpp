@@ -296,5 +296,35 @@ TEST(CaseToParams, PrepareAppliesOverridesBeforeConverting) {
   EXPECT_EQ(q->spec.particles().species(0).count(), 50);
 }
 
+// Values that would only fail mid-run as non-finite fields, or wrap a step counter, are refused
+// with their field (they were accepted once: the malformed-case corpus in tests/reliability).
+TEST(CaseToParams, AbsurdMagnitudesAreRefusedNamingTheField) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"geometry": {"height_m": 1e300}})", "geometry.height_m"},
+      {R"({"contact": {"tangential_damping_ratio": 1e300}})", "contact.tangential_damping_ratio"},
+      {R"({"gravity": {"acceleration_m_per_s2": {"x": 1e300, "y": 0, "z": -9.81}}})",
+       "gravity.acceleration_m_per_s2.x"},
+      {R"({"gas": {"density_kg_per_m3": 1e300}})", "gas.density_kg_per_m3"},
+      {R"({"gas": {"molar_mass_kg_per_mol": 1e300}})", "gas.molar_mass_kg_per_mol"},
+      {R"({"numerics": {"duration_s": 1e300}})", "numerics.duration_s"},
+  };
+  for (const auto& [text, field] : cases) {
+    const auto p = to_params(json_case(text), {});
+    ASSERT_FALSE(p.ok()) << text;
+    EXPECT_TRUE(find(p.error(), field)) << text << ": " << p.error().to_string();
+  }
+}
+
+// Text that protobuf cannot send is refused by the converter, naming the field.
+TEST(CaseToParams, StringsThatAreNotUtf8AreRefusedNamingTheField) {
+  v1::CaseSpec spec;
+  spec.set_name("bed \xff");
+  const auto p = to_params(spec, {});
+  ASSERT_FALSE(p.ok());
+  const FieldError* f = find(p.error(), "name");
+  ASSERT_TRUE(f) << p.error().to_string();
+  EXPECT_TRUE(contains(f->message, "not UTF-8 text (byte 4")) << f->message;
+}
+
 }  // namespace
 }  // namespace hotbed::casefile

@@ -105,9 +105,10 @@ TEST(Deposition, ConservesTheTotalParticleVolumeNearEveryWallAndCorner) {
     p.add(Vec3(x, 5e-4, z), Vec3::Zero(), Vec3::Zero(), r, 920.0, 300.0, 0);
     total += 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
   };
+  // Dense near the walls, but no cell over-full (there the voidage stops at 0).
   for (int n = 0; n < 3000; ++n) add(g.width * r01(rng), g.height * r01(rng));  // anywhere
   const double near = 2e-3;                                                     // < one cell
-  for (int n = 0; n < 200; ++n) {
+  for (int n = 0; n < 5; ++n) {
     add(near * r01(rng), g.height * r01(rng));            // left wall
     add(g.width - near * r01(rng), g.height * r01(rng));  // right wall
     add(g.width * r01(rng), near * r01(rng));             // distributor
@@ -125,12 +126,13 @@ TEST(Deposition, ConservesTheTotalParticleVolumeNearEveryWallAndCorner) {
   add(g.width + 1e-4, 0.1);
   std::vector<double> eps;
   deposit_voidage(g, p, eps);
+  for (double e : eps) ASSERT_GT(e, 0.0) << "the test needs every cell below full";
   double deposited = 0.0;
   for (double e : eps) deposited += (1.0 - e) * g.cell_volume();
   EXPECT_NEAR(deposited / total, 1.0, 1e-12);
 }
 
-TEST(Deposition, OverpackedCellIsNotClamped) {
+TEST(Deposition, OverpackedCellHasNoGasButNeverLessThanNone) {
   const gas::GasGrid g = paper_grid();
   particles::ParticleStore p;
   for (int n = 0; n < 40; ++n) {  // 40 × 5.82 % of the cell volume at its centre
@@ -138,8 +140,8 @@ TEST(Deposition, OverpackedCellIsNotClamped) {
   }
   std::vector<double> eps;
   deposit_voidage(g, p, eps);
-  EXPECT_NEAR(eps[g.cell(5, 5)], 1.0 - 40 * 0.058177641733144, 1e-10);
-  EXPECT_LT(eps[g.cell(5, 5)], 0.0);
+  EXPECT_EQ(eps[g.cell(5, 5)], 0.0) << "1 − 40 × 5.82 % = −1.33 is stored as 0";
+  EXPECT_NEAR(eps[g.cell(4, 5)], 1.0, 1e-12) << "the neighbours get none of it";
 }
 
 TEST(Interpolation, LinearCellFieldIsExactInTheInterior) {

@@ -229,9 +229,9 @@ TEST(ParamsValidate, ExplicitParticlesStartInsideTheBed) {
   const ValidationReport r = validate(p);
   EXPECT_EQ(find(r.errors, "particles.explicit_particles[1].position_m.x")->message,
             "must be in [0, 0.06] (inside the bed), got 0.07");
-  const FieldError* w = find(r.warnings, "particles.explicit_particles[0].position_m");
-  ASSERT_TRUE(w) << dump(r);
-  EXPECT_EQ(w->message, "the sphere overlaps the wall z = 0 by 0.0003 m at the start");
+  // The overlap with the distributor is refused where the spheres are built
+  // (particles/placement_check.h, tested in unit/particles_insertion), not merely warned here.
+  EXPECT_FALSE(find(r.warnings, "particles.explicit_particles[0].position_m")) << dump(r);
 }
 
 TEST(ParamsValidate, PartsThatCanDoNothingAreWarned) {

@@ -21,7 +21,7 @@ using hotbed::particles::ParticleFileFormat;
 
 namespace {
 
-const std::string kBench = std::string(HOTBED_SHARED_DIR) + "/bench/";
+const std::string kBench = std::string(HOTBED_SOURCE_DIR) + "/tests/data/";
 
 std::map<double, int> count_by_diameter(const ParticleFile& file) {
   std::map<double, int> counts;

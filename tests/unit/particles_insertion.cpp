@@ -21,7 +21,7 @@ using hotbed::particles::ParticleStore;
 
 namespace {
 
-const std::string kBench = std::string(HOTBED_SHARED_DIR) + "/bench";
+const std::string kBench = std::string(HOTBED_SOURCE_DIR) + "/tests/data";
 
 /// The reference bed: 2500 spheres of 1.0 mm and 2500 of 0.8 mm in the 0.06 × 0.001 × 0.24 m
 /// bed (PHYSICS.md §1), the larger ones listed second so that placement order and store
@@ -306,4 +306,103 @@ TEST(FileInsertion, MissingFileIsAnError) {
   ASSERT_FALSE(status.ok());
   EXPECT_TRUE(contains(status.error().message, "/nonexistent/missing.csv"))
       << status.error().message;
+}
+
+namespace {
+
+// A case listing the spheres given (1 mm spheres unless said otherwise) in a 20 mm wide bed.
+CaseParams listed(const std::vector<Vec3>& centres, double diameter = 1e-3) {
+  CaseParams p;
+  p.geometry.width = 0.02;
+  p.geometry.height = 0.05;
+  p.insertion.kind = InsertionKind::kExplicit;
+  for (const Vec3& x : centres) {
+    hotbed::params::ExplicitParticle s;
+    s.position = x;
+    s.diameter = diameter;
+    p.insertion.particles.push_back(s);
+  }
+  return p;
+}
+
+std::string refusal(const CaseParams& p) {
+  ParticleStore store;
+  store.resize(3);
+  const auto status = hotbed::particles::insert_particles(p, store);
+  EXPECT_FALSE(status.ok());
+  EXPECT_EQ(store.size(), 3u) << "a refused list leaves the store as it was";
+  if (status.ok()) return {};
+  EXPECT_FALSE(status.error().fields.empty()) << status.error().message;
+  return status.error().message;
+}
+
+std::filesystem::path write_csv(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST(PlacementCheck, ExplicitSpheresOutsideTheBedOrThroughItsWallsAreRefused) {
+  const std::string far = refusal(listed({Vec3(1.0, 0.0005, 0.01)}));
+  EXPECT_TRUE(contains(far, "particles.explicit_particles[0]")) << far;
+  EXPECT_TRUE(contains(far, "centre x = 1 m is outside the bed")) << far;
+
+  const std::string below = refusal(listed({Vec3(0.01, 0.0005, 0.01), Vec3(0.01, 0.0005, -0.5)}));
+  EXPECT_TRUE(contains(below, "particles.explicit_particles[1]")) << below;
+  EXPECT_TRUE(contains(below, "centre z = -0.5 m")) << below;
+
+  const std::string fat = refusal(listed({Vec3(0.01, 0.0005, 0.01)}, 5e-3));
+  EXPECT_TRUE(contains(fat, "diameter 0.005 m does not fit between the front and back plates"))
+      << fat;
+
+  // Half way into the distributor: 0.25 mm, far beyond 1 % of 1 mm.
+  const std::string sunk = refusal(listed({Vec3(0.01, 0.0005, 0.00025)}));
+  EXPECT_TRUE(contains(sunk, "overlaps the distributor z = 0 by 0.00025 m")) << sunk;
+
+  const std::string above = refusal(listed({Vec3(0.01, 0.0005, 0.06)}));
+  EXPECT_TRUE(contains(above, "below the outlet")) << above;
+}
+
+TEST(PlacementCheck, OverlapsBeyondTheToleranceAreRefusedAndSmallOnesPass) {
+  // 0.5 % of the diameter: allowed (a settled bed overlaps a little).
+  ParticleStore store;
+  EXPECT_TRUE(hotbed::particles::insert_particles(
+                  listed({Vec3(0.01, 0.0005, 0.01), Vec3(0.01, 0.0005, 0.011 - 5e-6)}), store)
+                  .ok());
+  // 10 %: refused, naming both spheres.
+  const std::string text = refusal(listed(
+      {Vec3(0.01, 0.0005, 0.01), Vec3(0.005, 0.0005, 0.01), Vec3(0.01, 0.0005, 0.011 - 1e-4)}));
+  EXPECT_TRUE(contains(
+      text, "particles.explicit_particles[2]: overlaps particles.explicit_particles[0] by"))
+      << text;
+  // Walls that do not exist are not in the way.
+  CaseParams open = listed({Vec3(0.0, 0.0005, 0.01)});
+  open.geometry.walls.x_low = false;
+  EXPECT_TRUE(hotbed::particles::insert_particles(open, store).ok());
+}
+
+TEST(PlacementCheck, FileProblemsNameTheFileAndTheLine) {
+  CaseParams p = listed({});
+  p.insertion.kind = InsertionKind::kFile;
+  // Line 1 header, line 2 a comment, line 3 a good sphere, line 4 one at x = 1 m.
+  p.insertion.file =
+      write_csv("hotbed_placement_far.csv",
+                "x,y,z,diameter\n# far away\n0.01,0.0005,0.01,0.001\n1.0,0.0005,0.01,0.001\n")
+          .string();
+  const std::string far = refusal(p);
+  EXPECT_TRUE(contains(far, "hotbed_placement_far.csv line 4 (particle id 2)")) << far;
+  EXPECT_TRUE(contains(far, "outside the bed")) << far;
+
+  p.insertion.file = write_csv("hotbed_placement_empty.csv", "x,y,z,diameter\n").string();
+  const std::string empty = refusal(p);
+  EXPECT_TRUE(contains(empty, "hotbed_placement_empty.csv holds no sphere")) << empty;
+
+  p.insertion.file = write_csv("hotbed_placement_overlap.csv",
+                               "x,y,z,diameter\n0.01,0.0005,0.01,0.001\n0.01,0.0005,0.0105,0.001\n")
+                         .string();
+  const std::string overlap = refusal(p);
+  EXPECT_TRUE(contains(overlap, "line 3 (particle id 2): overlaps")) << overlap;
+  EXPECT_TRUE(contains(overlap, "line 2 (particle id 1)")) << overlap;
 }

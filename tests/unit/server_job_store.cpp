@@ -92,15 +92,15 @@ TEST_F(JobStoreTest, OpensTheDatabaseInWalModeWithItsSchemaVersion) {
   EXPECT_EQ(store_->data_dir(), dir_);
   auto version = store_->schema_version();
   ASSERT_TRUE(version.ok());
-  EXPECT_EQ(*version, 2);
+  EXPECT_EQ(*version, 3);
   SQLite::Database db(dir_ / "hotbed.db", SQLite::OPEN_READONLY);
   EXPECT_EQ(db.execAndGet("PRAGMA journal_mode").getString(), "wal");
-  EXPECT_EQ(db.execAndGet("SELECT MAX(version) FROM schema_version").getInt(), 2);
+  EXPECT_EQ(db.execAndGet("SELECT MAX(version) FROM schema_version").getInt(), 3);
   // Reopening is no migration.
   store_.reset();
   store_ = open_store();
-  EXPECT_EQ(*store_->schema_version(), 2);
-  EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM schema_version").getInt(), 2);
+  EXPECT_EQ(*store_->schema_version(), 3);
+  EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM schema_version").getInt(), 3);
 }
 
 TEST_F(JobStoreTest, RefusesADatabaseFromANewerServer) {
@@ -580,12 +580,13 @@ TEST_F(JobStoreTest, OrphanDirectoriesAreSweptAndOthersKept) {
 
 TEST_F(JobStoreTest, ProgressOfARunningJob) {
   const JobRecord job = job_in(S::kRunning);
-  ASSERT_TRUE(store_->update_progress(job.id, {10, 100, 0.01, 0.1}).ok());
+  ASSERT_TRUE(store_->update_progress(job.id, {10, 100, 0.01, 0.1, 3.5e6}).ok());
   const JobRecord got = *store_->get("alice", job.id);
   EXPECT_EQ(got.progress.step, 10);
   EXPECT_EQ(got.progress.total_steps, 100);
   EXPECT_DOUBLE_EQ(got.progress.simulated_time_s, 0.01);
   EXPECT_DOUBLE_EQ(got.progress.end_time_s, 0.1);
+  EXPECT_DOUBLE_EQ(got.progress.particle_steps_per_s, 3.5e6) << "status shows the live rate";
 
   auto queued = store_->update_progress(job_in(S::kQueued).id, {1, 2, 0, 0});
   ASSERT_FALSE(queued.ok());

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "hdf5_read.h"
 #include "hotbed/core/vec3.h"
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/v1/service.pb.h"
@@ -25,6 +26,7 @@
 #include "server/worker/worker_pool.h"
 
 using namespace hotbed;
+using test_support::read;
 using namespace hotbed::server;
 namespace fs = std::filesystem;
 
@@ -135,16 +137,6 @@ struct Watcher {
     seqs.push_back(seq);
   }
 };
-
-template <typename T>
-std::vector<T> read(const fs::path& file, const std::string& path) {
-  auto f = io::Hdf5File::open(file);
-  EXPECT_TRUE(f.ok()) << file;
-  if (!f.ok()) return {};
-  auto data = f->read<T>(path);
-  EXPECT_TRUE(data.ok()) << path << ": " << (data.ok() ? "" : data.error().message);
-  return data.ok() ? *data : std::vector<T>{};
-}
 
 std::vector<v1::JobState> state_path(const Decoded& d) {
   std::vector<v1::JobState> path;

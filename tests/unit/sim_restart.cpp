@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "hdf5_read.h"
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/sim/run.h"
 
 using namespace hotbed;
+using test_support::read;
 namespace fs = std::filesystem;
 
 namespace {
@@ -48,15 +50,6 @@ Result<sim::RunSummary> run_case(const params::CaseParams& p, const fs::path& di
   o.restart_from = restart;
   o.case_json = "{}";
   return sim::run(p, o, quiet);
-}
-
-template <typename T>
-std::vector<T> read(const fs::path& file, const std::string& path) {
-  auto f = io::Hdf5File::open(file);
-  EXPECT_TRUE(f.ok()) << file;
-  auto data = f->read<T>(path);
-  EXPECT_TRUE(data.ok()) << path << ": " << (data.ok() ? "" : data.error().message);
-  return data.ok() ? *data : std::vector<T>{};
 }
 
 void expect_same_state(const fs::path& a, const fs::path& b) {

@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "hdf5_read.h"
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/sim/checkpoint.h"
 #include "hotbed/sim/run.h"
 
 using namespace hotbed;
+using test_support::read;
 namespace fs = std::filesystem;
 
 namespace {
@@ -50,15 +52,6 @@ Result<sim::RunSummary> run_case(const params::CaseParams& p, const fs::path& di
   o.threads = 1;
   o.case_json = "{}";
   return sim::run(p, o, quiet);
-}
-
-template <typename T>
-std::vector<T> read(const fs::path& file, const std::string& path) {
-  auto f = io::Hdf5File::open(file);
-  EXPECT_TRUE(f.ok()) << file;
-  auto data = f->read<T>(path);
-  EXPECT_TRUE(data.ok()) << path << ": " << (data.ok() ? "" : data.error().message);
-  return data.ok() ? *data : std::vector<T>{};
 }
 
 std::string root_text(const fs::path& file, const std::string& name) {

@@ -191,31 +191,79 @@ def case_to_dict(case: case_pb2.CaseSpec) -> dict:
     return json_format.MessageToDict(case, preserving_proto_field_name=True)
 
 
+# The largest particle file a job carries: a submit must fit gRPC's 4 MiB message.
+MAX_PARTICLE_FILE_BYTES = 3 << 20
+
+
+def embed_particle_file(spec: case_pb2.CaseSpec, base_dir: Path) -> case_pb2.CaseSpec:
+    """The case with its particle file carried along (particles.file content and sha256, the
+    path cut to the file's name), as a server needs it: the server reads no client path. A
+    relative path is taken from base_dir, the case file's folder. A case without a file, or
+    one that carries it already, is returned as it is."""
+    if not spec.particles.HasField("file") or spec.particles.file.content or \
+            not spec.particles.file.path:
+        return spec
+    path = base_dir / spec.particles.file.path
+
+    def refuse(message: str) -> HotbedError:
+        return HotbedError(grpc.StatusCode.INVALID_ARGUMENT, f"particles.file.path: {message}",
+                           [FieldViolation("particles.file.path", message)])
+
+    try:
+        data = path.read_bytes()
+    except OSError as error:
+        raise refuse(f"cannot read {str(path)!r}: {error.strerror}") from None
+    if len(data) > MAX_PARTICLE_FILE_BYTES:
+        raise refuse(f"{str(path)!r} holds {len(data)} bytes, more than a job can carry "
+                     f"({MAX_PARTICLE_FILE_BYTES} bytes; gRPC messages stop at 4 MiB)")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise refuse(f"{str(path)!r} is not UTF-8 text (byte {error.start}); particle files "
+                     "are CSV or LAMMPS data text") from None
+    if not text:
+        raise refuse(f"{str(path)!r} is empty")
+    carried = case_pb2.CaseSpec()
+    carried.CopyFrom(spec)
+    carried.particles.file.path = path.name
+    carried.particles.file.content = text
+    carried.particles.file.sha256 = hashlib.sha256(data).hexdigest()
+    return carried
+
+
 def load_case(case: CaseLike, overrides: Optional[Mapping[str, Any]] = None) -> case_pb2.CaseSpec:
     """A CaseSpec from a dict (proto or JSON field names), a file (JSON, or protobuf text
     format for .textproto/.txtpb/.pbtxt) or a CaseSpec, with `overrides` applied (see
-    apply_overrides). Unknown fields raise HotbedError(INVALID_ARGUMENT)."""
+    apply_overrides) and its particle file, if it names one, carried along
+    (embed_particle_file; a relative path from the case file's folder, else the working
+    directory). Unknown fields raise HotbedError(INVALID_ARGUMENT)."""
+    base_dir = Path.cwd()
     if isinstance(case, case_pb2.CaseSpec):
         if not overrides:
-            return case
+            return embed_particle_file(case, base_dir)
         data = case_to_dict(case)
     elif isinstance(case, (str, os.PathLike)):
         path = Path(case)
+        base_dir = path.parent
         text = path.read_text(encoding="utf-8")
         if path.suffix in _TEXT_SUFFIXES:
             try:
                 spec = text_format.Parse(text, case_pb2.CaseSpec())
             except text_format.ParseError as error:
                 raise HotbedError(grpc.StatusCode.INVALID_ARGUMENT, f"{path}: {error}") from None
-            return load_case(spec, overrides)
-        data = json.loads(text)
+            if not overrides:
+                return embed_particle_file(spec, base_dir)
+            data = case_to_dict(spec)
+        else:
+            data = json.loads(text)
     else:
         data = copy.deepcopy(dict(case))
     apply_overrides(data, overrides)
     try:
-        return json_format.ParseDict(data, case_pb2.CaseSpec())
+        spec = json_format.ParseDict(data, case_pb2.CaseSpec())
     except json_format.ParseError as error:
         raise HotbedError(grpc.StatusCode.INVALID_ARGUMENT, f"case: {error}") from None
+    return embed_particle_file(spec, base_dir)
 
 
 # ------------------------------------------------------------------------------------------

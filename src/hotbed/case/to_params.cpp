@@ -5,7 +5,9 @@
 #include <system_error>
 
 #include "hotbed/case/field_names.h"
+#include "hotbed/case/utf8_fields.h"
 #include "hotbed/core/job_id.h"
+#include "hotbed/core/sha256.h"
 #include "hotbed/params/field_checks.h"
 #include "hotbed/params/validate.h"
 
@@ -118,9 +120,11 @@ class Converter {
     HOTBED_TAKE(out.width, g, width_m);
     HOTBED_TAKE(out.thickness, g, thickness_m);
     HOTBED_TAKE(out.height, g, height_m);
-    check_.positive("geometry.width_m", out.width);
-    check_.positive("geometry.thickness_m", out.thickness);
-    check_.positive("geometry.height_m", out.height);
+    // Up to kMaxBedSize: beyond that the case is a typo, and its cells and steps overflow.
+    for (const auto& [field, value] : {std::pair{"geometry.width_m", out.width},
+                                       std::pair{"geometry.thickness_m", out.thickness},
+                                       std::pair{"geometry.height_m", out.height}})
+      check_.in_interval(field, value, 0.0, params::kMaxBedSize, true, false);
     const v1::Walls& w = g.walls();
     HOTBED_TAKE(out.walls.x_low, w, x_low);
     HOTBED_TAKE(out.walls.x_high, w, x_high);
@@ -221,7 +225,15 @@ class Converter {
     HOTBED_TAKE(out.file_temperature, file, temperature_k);
     check_.positive("particles.file.temperature_k", out.file_temperature);
     out.file_type_material.assign(file.type_material().begin(), file.type_material().end());
-    if (!file.path().empty()) {
+    if (!file.content().empty()) {
+      // The case carries the file: nothing to find on disk, the path only names it.
+      out.file = file.path();
+      out.file_content = file.content();
+      if (!file.sha256().empty() && file.sha256() != sha256_hex(file.content()))
+        check_.fail("particles.file.sha256",
+                    "is " + file.sha256() + ", but the content's is " + sha256_hex(file.content()));
+      if (file.path().empty()) check_.fail("particles.file.path", "must name the particle file");
+    } else if (!file.path().empty()) {
       fs::path path(file.path());
       if (path.is_relative() && !base_dir_.empty()) path = base_dir_ / path;
       // Absolute, so that a later resolution against any folder leaves it as it is.
@@ -248,7 +260,10 @@ class Converter {
     check_.in_interval("contact.restitution", out.restitution, 0.0, 1.0, true, false);
     check_.non_negative("contact.friction", out.friction);
     check_.positive("contact.tangential_stiffness_ratio", out.tangential_stiffness_ratio);
-    check_.non_negative("contact.tangential_damping_ratio", out.tangential_damping_ratio);
+    // η_t/η_n above 1 damps the tangential spring past critical, which the explicit step
+    // cannot follow.
+    check_.in_interval("contact.tangential_damping_ratio", out.tangential_damping_ratio, 0.0, 1.0,
+                       false, false);
     if (c.has_wall_friction()) check_.non_negative("contact.wall_friction", out.wall_friction);
     HOTBED_TAKE(out.normal_model, c, normal_model);
     HOTBED_TAKE(out.damping_model, c, damping_model);
@@ -270,6 +285,10 @@ class Converter {
     HOTBED_TAKE(out.enabled, g, enabled);
     if (g.has_acceleration_m_per_s2()) {
       out.acceleration = vector(g.acceleration_m_per_s2(), "gravity.acceleration_m_per_s2");
+      for (int a = 0; a < 3; ++a)
+        check_.in_interval(std::string("gravity.acceleration_m_per_s2.") + "xyz"[a],
+                           out.acceleration[a], -params::kMaxAcceleration, params::kMaxAcceleration,
+                           false, false);
     }
   }
 
@@ -323,8 +342,9 @@ class Converter {
     check_.positive("gas.viscosity_pa_s", out.viscosity);
     check_.positive("gas.conductivity_w_per_m_k", out.conductivity);
     check_.positive("gas.heat_capacity_j_per_kg_k", out.heat_capacity);
-    check_.non_negative("gas.density_kg_per_m3", out.density);
-    check_.positive("gas.molar_mass_kg_per_mol", out.molar_mass);
+    // A gas is lighter than 100 kg/m³ (air at 100 bar) and its molecules than 1 kg/mol.
+    check_.in_interval("gas.density_kg_per_m3", out.density, 0.0, 100.0, false, false);
+    check_.in_interval("gas.molar_mass_kg_per_mol", out.molar_mass, 0.0, 1.0, true, false);
     check_.positive("gas.outlet_pressure_pa", out.outlet_pressure);
     check_.non_negative("gas.inlet_superficial_velocity_m_per_s", out.inlet_superficial_velocity);
     check_.positive("gas.inlet_temperature_k", out.inlet_temperature);
@@ -445,7 +465,7 @@ params::CaseParams convert_case(const v1::CaseSpec& spec, const fs::path& base_d
 
 Result<params::CaseParams> to_params(const v1::CaseSpec& spec, const fs::path& base_dir) {
   try {
-    std::vector<FieldError> errors;
+    std::vector<FieldError> errors = utf8_field_errors(spec);
     params::CaseParams p = convert_case(spec, base_dir, errors);
     // A field already at fault keeps its first complaint; the validator repeats some rules.
     std::set<std::string> named;
@@ -515,6 +535,10 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
       particles->set_source(v1::PARTICLE_SOURCE_FILE);
       v1::ParticleFile* f = particles->mutable_file();
       f->set_path(in.file);
+      if (!in.file_content.empty()) {
+        f->set_content(in.file_content);
+        f->set_sha256(sha256_hex(in.file_content));
+      }
       f->set_temperature_k(in.file_temperature);
       for (const int m : in.file_type_material) f->add_type_material(m);
       break;

@@ -27,6 +27,7 @@ void PairHistory::remap(const std::vector<std::int64_t>& old_offsets,
       // The new list keeps each pair under its lower (new) index. δt is the displacement of
       // the first sphere of the pair relative to the second, so it flips when they swap.
       const int ni = renumber(i), nj = renumber(old_neighbors[k]);
+      if (ni < 0 || nj < 0) continue;  // a sphere of the pair has left the bed
       const int a = std::min(ni, nj), b = std::max(ni, nj);
       const double sign = ni < nj ? 1.0 : -1.0;
       const auto fresh = list.neighbors_of(a);

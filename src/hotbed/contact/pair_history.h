@@ -29,7 +29,8 @@ class PairHistory {
 
   /// Moves the state of every touching pair from the old list layout to the new one. Pairs
   /// that touch are always in both lists (they are closer than the cut-off). When the spheres
-  /// were reordered in between, new_of_old[i] is the new index of old sphere i (empty: none).
+  /// were reordered in between, new_of_old[i] is the new index of old sphere i (empty: none;
+  /// −1: the sphere is gone, and its pairs with it).
   void remap(const std::vector<std::int64_t>& old_offsets,
              const std::vector<std::int32_t>& old_neighbors,
              const std::vector<std::int32_t>& new_of_old, const neighbor::VerletList& list);

@@ -27,7 +27,7 @@ void DragCoupling::freeze(const gas::GasField& gas, particles::ParticleStore& p)
     const double r = p.radius[i];
     p.velocity_sum[i] = Vec3::Zero();
     p.gas_velocity[i] = interpolate_gas_velocity(gas, x.x(), x.z());
-    if (!(r > 0.0)) {  // no volume, no drag (and no 1/d²)
+    if (!(r > 0.0) || above_gas(grid_, x.z())) {  // no volume or no gas: no drag
       p.drag_coefficient[i] = 0.0;
       continue;
     }

@@ -31,13 +31,14 @@ void deposit_voidage(const gas::GasGrid& g, const particles::ParticleStore& p,
   // order, so the result does not depend on threads.
   std::vector<double> solid(g.cells(), 0.0);
   for (std::size_t n = 0; n < p.size(); ++n) {
+    if (above_gas(g, p.position[n].z())) continue;
     const double vp = sphere_volume(p.radius[n]);
     const CellWeights c = deposit_weights(g, p.position[n].x(), p.position[n].z());
     for (int j = 0; j < 4; ++j) solid[static_cast<std::size_t>(c.cell[j])] += c.weight[j] * vp;
   }
   const double vc = g.cell_volume();
   voidage.assign(g.cells(), 1.0);
-  for (std::size_t c = 0; c < g.cells(); ++c) voidage[c] = 1.0 - solid[c] / vc;
+  for (std::size_t c = 0; c < g.cells(); ++c) voidage[c] = std::fmax(0.0, 1.0 - solid[c] / vc);
 }
 
 double interpolate_cell_field(const gas::GasGrid& g, const std::vector<double>& cell_values,

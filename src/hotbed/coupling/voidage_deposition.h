@@ -12,9 +12,11 @@
 // outside the domain is first clamped onto its boundary (a NaN coordinate goes to the far
 // boundary; std::fmin/fmax semantics), so every index is valid.
 //
-// Voidage:   ε_c = 1 − Σ_p w_pc V_p / V_c,   V_p = 4/3 π r_p³ [m³],  V_c = dx dz thickness [m³]
-//   members of agglomerates are deposited as their own spheres. ε is not clamped here: it may
-//   fall below 0.3, even below 0, in an overpacked cell; the gas solver clamps.
+// Voidage:   ε_c = max(0, 1 − Σ_p w_pc V_p / V_c),  V_p = 4/3 π r_p³ [m³],  V_c = dx dz thickness
+//   [m³]; members of agglomerates are deposited as their own spheres. ε may fall below 0.3 in
+//   an overpacked cell (the gas solver clamps to its floor) but never below 0.
+// A sphere whose centre is above the outlet (z > height) has left the gas: it deposits nothing,
+// and the couplings give it no drag and no heat exchange (sim/elutriation.h removes it).
 //
 // Interpolation to a point uses the same weights: φ(x, z) = Σ_j w_j φ_cj. It is exact for a
 // field linear in x and z between the outermost cell centres, constant beyond them.
@@ -72,10 +74,13 @@ inline LinearWeights1D linear_weights_1d(double coordinate, double h, int n, dou
   return {j0, j1, f};
 }
 
+/// True when height z [m] lies above the grid's outlet, outside the gas.
+inline bool above_gas(const gas::GasGrid& g, double z) { return z > g.height; }
+
 /// CIC weights of the point (x, z) [m] onto the cell centres of `g`.
 CellWeights deposit_weights(const gas::GasGrid& g, double x, double z);
 
-/// ε per cell from the spheres of `p` (resized to g.cells()); not clamped.
+/// ε per cell from the spheres of `p` below the outlet (resized to g.cells()); ε ≥ 0.
 void deposit_voidage(const gas::GasGrid& g, const particles::ParticleStore& p,
                      std::vector<double>& voidage);
 

@@ -70,7 +70,9 @@ void HeatCoupling::freeze(const gas::GasField& gas, particles::ParticleStore& p)
     const double d = 2.0 * p.radius[i];
     p.heat_sum[i] = 0.0;
     p.gas_temperature[i] = coupling::interpolate_cell_field(grid_, gas.temperature, x.x(), x.z());
-    if (!(d > 0.0) || !(heat_capacity_of(p.material[i]) > 0.0)) {  // no surface, no exchange
+    // No surface, no heat capacity or no gas around it: no exchange.
+    if (!(d > 0.0) || !(heat_capacity_of(p.material[i]) > 0.0) ||
+        coupling::above_gas(grid_, x.z())) {
       p.heat_coefficient[i] = 0.0;
       return;
     }

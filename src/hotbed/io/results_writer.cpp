@@ -298,7 +298,7 @@ Status ResultsWriter::write_snapshot(int index, double time_s, const SnapshotDat
   const std::string group = snapshot_group(index);
   const std::size_t n = data.position.size();
   if (data.velocity.size() != n || data.radius.size() != n || data.temperature.size() != n ||
-      data.body.size() != n) {
+      data.body.size() != n || (!data.id.empty() && data.id.size() != n)) {
     return error(group, "particle fields differ in length (position " + std::to_string(n) +
                             ", velocity " + std::to_string(data.velocity.size()) + ", radius " +
                             std::to_string(data.radius.size()) + ", temperature " +
@@ -311,6 +311,7 @@ Status ResultsWriter::write_snapshot(int index, double time_s, const SnapshotDat
       [&] { return file_.write(group + "/radius", data.radius); },
       [&] { return file_.write(group + "/temperature", data.temperature); },
       [&] { return file_.write(group + "/body", data.body); },
+      [&] { return data.id.empty() ? Status{} : file_.write(group + "/id", data.id); },
       [&] { return file_.set_attribute(group, "time", time_s); }, [&] { return file_.flush(); });
   if (!written.ok()) return written;
   XdmfGasGrid gas;
@@ -321,6 +322,25 @@ Status ResultsWriter::write_snapshot(int index, double time_s, const SnapshotDat
   }
   snapshots_[index] = XdmfSnapshot{index, time_s, n, gas};
   return write_xdmf();
+}
+
+Status ResultsWriter::write_elutriated(std::span<const particles::ElutriatedSphere> spheres) {
+  if (Status s = check_open(); !s.ok()) return s;
+  std::vector<std::int32_t> id;
+  std::vector<double> time, mass, temperature;
+  for (const particles::ElutriatedSphere& e : spheres) {
+    id.push_back(e.id);
+    time.push_back(e.time);
+    mass.push_back(e.mass);
+    temperature.push_back(e.temperature);
+  }
+  return in_order([&] { return file_.write("/elutriation/id", std::span<const std::int32_t>(id)); },
+                  [&] { return file_.write("/elutriation/time", std::span<const double>(time)); },
+                  [&] { return file_.write("/elutriation/mass", std::span<const double>(mass)); },
+                  [&] {
+                    return file_.write("/elutriation/temperature",
+                                       std::span<const double>(temperature));
+                  });
 }
 
 Result<XdmfGasGrid> ResultsWriter::write_gas_fields(const std::string& group,

@@ -8,7 +8,11 @@
 //   /distributions/NAME/   bin_edges (bins + 1), counts (frames × bins, int64)
 //   /profiles/             z (cell centres), NAME (frames × nz, float64)
 //   /snapshots/NNNNNN/     attr time; position, velocity (n×3 float64), radius, temperature
-//                          (float64), body (int32, −1 for a free sphere)
+//                          (float64), body (int32, −1 for a free sphere), id (int32, the
+//                          sphere's index in the case; the spheres are listed in id order)
+//   /elutriation/          once a sphere has left through the open top: one entry per sphere
+//                          that left, in the order they left: id (int32), time [s], mass [kg],
+//                          temperature [K] (float64)
 //   /snapshots/NNNNNN/gas/ with gas: attrs nx, nz, width, thickness, height; cell fields
 //                          (nx·nz, x fastest) voidage, pressure [Pa], gas_temperature [K],
 //                          gas_velocity (nx·nz × 3, interstitial, at the cell centres) [m/s]
@@ -31,6 +35,7 @@
 #include "hotbed/gas/gas_field.h"
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/io/xdmf.h"
+#include "hotbed/particles/elutriated_sphere.h"
 #include "hotbed/particles/particle_store.h"
 
 namespace hotbed::io {
@@ -81,12 +86,13 @@ struct TimeseriesRow {
 
 /// The particle fields of one snapshot; every span has the same length n.
 struct SnapshotData {
-  std::span<const Vec3> position;       ///< [m]
-  std::span<const Vec3> velocity;       ///< [m/s]
-  std::span<const double> radius;       ///< [m]
-  std::span<const double> temperature;  ///< [K]
-  std::span<const std::int32_t> body;   ///< −1: free sphere, else body index
-  const gas::GasField* gas = nullptr;   ///< the gas fields too, when given
+  std::span<const Vec3> position;         ///< [m]
+  std::span<const Vec3> velocity;         ///< [m/s]
+  std::span<const double> radius;         ///< [m]
+  std::span<const double> temperature;    ///< [K]
+  std::span<const std::int32_t> body;     ///< −1: free sphere, else body index
+  const gas::GasField* gas = nullptr;     ///< the gas fields too, when given
+  std::span<const std::int32_t> id = {};  ///< sphere ids; written when given
 };
 
 /// Writes DIR/results.h5 and DIR/results.xmf for one run.
@@ -128,6 +134,9 @@ class ResultsWriter {
   Status write_snapshot(int index, double time_s, const particles::ParticleStore& particles);
   /// As above, from spans (all of one length).
   Status write_snapshot(int index, double time_s, const SnapshotData& data);
+
+  /// Writes /elutriation/ from every sphere that has left so far, replacing what was there.
+  Status write_elutriated(std::span<const particles::ElutriatedSphere> spheres);
 
   /// Writes the closing root attributes, flushes and closes the file. Later calls fail.
   Status finish(const RunSummary& summary);

@@ -61,6 +61,8 @@ struct InsertionParams {
   std::vector<ExplicitParticle> particles;
   // file: CSV or LAMMPS `atom_style sphere` data
   std::string file;
+  /// The file's text when the case carries it (a job on a server); then `file` only names it.
+  std::string file_content;
   double file_temperature = 368.15;     ///< [K] for files without temperatures
   std::vector<int> file_type_material;  ///< LAMMPS atom type (1-based) → material; empty: all 0
 };

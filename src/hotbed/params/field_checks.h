@@ -10,6 +10,12 @@
 
 namespace hotbed::params {
 
+/// Upper bounds on what a case can mean, beyond which a value is a typo that would only fail
+/// mid-run as a non-finite field: the bed's width, thickness and height [m], and each
+/// component of the gravitational acceleration [m/s²] (100 g).
+inline constexpr double kMaxBedSize = 100.0;
+inline constexpr double kMaxAcceleration = 1000.0;
+
 /// The shortest text that reads back as the same number: "1.7", "5e-07", "800", "nan".
 std::string format_number(double value);
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 #include "hotbed/contact/contact_law_builder.h"
 #include "hotbed/contact/law_registry.h"
@@ -25,6 +26,9 @@ constexpr double kDensestPacking = 0.74048;
 constexpr double kMinCellDiameters = 2.0;
 // Relative slack for comparisons of lengths that may be equal up to rounding.
 constexpr double kLengthSlack = 1e-12;
+
+// The most DEM steps of one phase: far below 2⁶³, far above anything that finishes.
+constexpr double kMaxDemSteps = 1e15;
 
 constexpr std::array<const char*, 3> kAxis = {"x", "y", "z"};
 
@@ -85,6 +89,22 @@ class Validator {
     check_.positive("output.stats_interval_s", p_.output.stats_interval);
     check_.non_negative("output.snapshot_interval_s", p_.output.snapshot_interval);
     check_.non_negative("output.checkpoint_interval_s", p_.output.checkpoint_interval);
+    check_step_count();
+  }
+
+  // The run counts its steps in 64-bit integers: a duration over the step beyond
+  // kMaxDemSteps would wrap around (and means centuries of computing anyway).
+  void check_step_count() {
+    const double dt = p_.numerics.dem_time_step;
+    if (!(std::isfinite(dt) && dt > 0.0)) return;
+    const double settle = p_.settling.enabled ? p_.settling.duration : 0.0;
+    for (const auto& [field, time] : {std::pair{"numerics.duration_s", p_.numerics.duration},
+                                      std::pair{"settling.duration_s", settle}}) {
+      if (std::isfinite(time) && time / dt > kMaxDemSteps)
+        check_.fail(field, "over numerics.dem_time_step_s = " + format_number(dt) + " gives " +
+                               format_approx(time / dt) + " steps, more than a run can count (" +
+                               format_approx(kMaxDemSteps) + ")");
+    }
   }
 
   // Builds the sphere inventory and checks the counts; n_particles_ stays −1 for a file.
@@ -241,37 +261,15 @@ class Validator {
     }
   }
 
+  // The centres lie in the bed; overlaps with the walls and each other are checked where the
+  // spheres are built (particles/placement_check.h).
   void check_explicit_positions() {
     const InsertionParams& in = p_.insertion;
     if (in.kind != InsertionKind::kExplicit || !bed_valid()) return;
-    const WallsParams& w = p_.geometry.walls;
-    const std::array<bool, 3> low = {w.x_low, w.y_low, w.bottom};
-    const std::array<bool, 3> high = {w.x_high, w.y_high, false};  // the top is open
     for (std::size_t i = 0; i < in.particles.size(); ++i) {
       const ExplicitParticle& q = in.particles[i];
       const std::string base = index_field("particles.explicit_particles", i) + ".position_m";
-      bool inside = true;
-      for (int a = 0; a < 3; ++a) {
-        inside = inside_bed(base + "." + kAxis[a], q.position[a], bed()[a]) && inside;
-      }
-      if (!inside || !(q.diameter > 0.0)) continue;
-      const double r = 0.5 * q.diameter;
-      for (int a = 0; a < 3; ++a) {
-        const double slack = kLengthSlack * bed()[a];
-        const double below = r - q.position[a];
-        const double above = q.position[a] + r - bed()[a];
-        if (low[a] && below > slack) {
-          warn(base, std::string("the sphere overlaps the wall ") + kAxis[a] + " = 0 by " +
-                         format_approx(below) + " m at the start");
-          break;
-        }
-        if (high[a] && above > slack) {
-          warn(base, std::string("the sphere overlaps the wall ") + kAxis[a] + " = " +
-                         format_number(bed()[a]) + " by " + format_approx(above) +
-                         " m at the start");
-          break;
-        }
-      }
+      for (int a = 0; a < 3; ++a) inside_bed(base + "." + kAxis[a], q.position[a], bed()[a]);
     }
   }
 

@@ -12,6 +12,8 @@
 
 #include "hotbed/core/rng.h"
 #include "hotbed/particles/particle_file.h"
+#include "hotbed/particles/placement_check.h"
+#include "hotbed/particles/sphere_cell_grid.h"
 
 namespace hotbed::particles {
 namespace {
@@ -23,9 +25,6 @@ constexpr std::uint64_t kInsertionStream = 0x696e73657274ULL;  // "insert"
 /// Along an axis whose extent exceeds the diameter by at most this share of the diameter,
 /// the centre is put in the middle (diameter equal to the bed thickness, up to rounding).
 constexpr double kFitTolerance = 1e-9;
-
-/// Grid sizes beyond this many cells use coarser cells, which stay correct, just slower.
-constexpr std::size_t kMaxCells = std::size_t{1} << 22;
 
 std::string format_number(double value) {
   std::ostringstream s;
@@ -39,9 +38,10 @@ std::string format_vec(const Vec3& v) {
   return s.str();
 }
 
-/// An Error "field: message"; the field is the CaseParams path, not a case-file path.
+/// An Error "field: message" naming the field; the field is the CaseParams path, not a
+/// case-file path.
 Error field_error(const std::string& field, const std::string& message) {
-  return Error{field + ": " + message, {}};
+  return Error{field + ": " + message, {{field, message}}};
 }
 
 Status check_material(int material, const params::CaseParams& params, const std::string& field) {
@@ -57,85 +57,6 @@ Status check_material(int material, const params::CaseParams& params, const std:
 bool is_positive(double x) { return std::isfinite(x) && x > 0.0; }
 
 bool is_finite(const Vec3& v) { return v.allFinite(); }
-
-/// A uniform grid of cells over a box, each holding the spheres whose centres lie in it as a
-/// linked list (head per cell, next per sphere).
-class CellGrid {
- public:
-  /// A grid over [low, high] for `spheres` spheres, with cells at least `min_cell` (> 0) wide.
-  CellGrid(const Vec3& low, const Vec3& high, double min_cell, std::size_t spheres) : low_(low) {
-    const Vec3 extent = high - low;
-    const double max_cells = static_cast<double>(std::max(kMaxCells, 4 * spheres));
-    double cell = min_cell;
-    while (true) {
-      double cells = 1.0;
-      for (int a = 0; a < 3; ++a) {
-        cells *= std::max(1.0, std::floor(extent[a] / cell));
-      }
-      if (cells <= max_cells) break;
-      cell *= 2.0;
-    }
-    std::size_t cells = 1;
-    for (int a = 0; a < 3; ++a) {
-      dims_[a] = static_cast<std::int64_t>(std::max(1.0, std::floor(extent[a] / cell)));
-      cells *= static_cast<std::size_t>(dims_[a]);
-    }
-    head_.assign(cells, -1);
-    for (int a = 0; a < 3; ++a) inverse_cell_[a] = static_cast<double>(dims_[a]) / extent[a];
-    next_.reserve(spheres);
-  }
-
-  /// Calls visit(j) for every stored sphere j in the cells around x (all within one cell
-  /// size of x, at least) until a visit returns false; whether none did.
-  template <typename Visit>
-  bool visit_near(const Vec3& x, Visit&& visit) const {
-    const std::array<std::int64_t, 3> c = cell_of(x);
-    std::array<std::int64_t, 3> lo{}, hi{};
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = std::max<std::int64_t>(0, c[a] - 1);
-      hi[a] = std::min<std::int64_t>(dims_[a] - 1, c[a] + 1);
-    }
-    for (std::int64_t i = lo[0]; i <= hi[0]; ++i) {
-      for (std::int64_t j = lo[1]; j <= hi[1]; ++j) {
-        for (std::int64_t k = lo[2]; k <= hi[2]; ++k) {
-          for (std::int32_t s = head_[index(i, j, k)]; s >= 0; s = next_[s]) {
-            if (!visit(s)) return false;
-          }
-        }
-      }
-    }
-    return true;
-  }
-
-  /// Stores sphere `s` (numbered 0, 1, … in insertion order) at x.
-  void insert(std::int32_t s, const Vec3& x) {
-    const std::array<std::int64_t, 3> c = cell_of(x);
-    const std::size_t cell = index(c[0], c[1], c[2]);
-    next_.resize(static_cast<std::size_t>(s) + 1, -1);
-    next_[s] = head_[cell];
-    head_[cell] = s;
-  }
-
- private:
-  std::array<std::int64_t, 3> cell_of(const Vec3& x) const {
-    std::array<std::int64_t, 3> c{};
-    for (int a = 0; a < 3; ++a) {
-      const auto i = static_cast<std::int64_t>(std::floor((x[a] - low_[a]) * inverse_cell_[a]));
-      c[a] = std::clamp<std::int64_t>(i, 0, dims_[a] - 1);
-    }
-    return c;
-  }
-
-  std::size_t index(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return static_cast<std::size_t>((i * dims_[1] + j) * dims_[2] + k);
-  }
-
-  Vec3 low_;
-  std::array<std::int64_t, 3> dims_{};
-  std::array<double, 3> inverse_cell_{};
-  std::vector<std::int32_t> head_;
-  std::vector<std::int32_t> next_;
-};
 
 Status check_species(const params::CaseParams& params) {
   const auto& insertion = params.insertion;
@@ -234,7 +155,7 @@ Status insert_random(const params::CaseParams& params, ParticleStore& store) {
   std::vector<double> radii;
   centres.reserve(total);
   radii.reserve(total);
-  CellGrid grid(low, high, max_diameter, total);
+  SphereCellGrid grid(low, high, max_diameter, total);
   Rng rng(params.seed ^ kInsertionStream);
 
   for (const std::size_t s : order) {
@@ -311,6 +232,11 @@ Status insert_explicit(const params::CaseParams& params, ParticleStore& store) {
     built.add(p.position, p.velocity, p.angular_velocity, 0.5 * p.diameter, density, p.temperature,
               p.material);
   }
+  const auto name = [](std::size_t i) {
+    const std::string field = "particles.explicit_particles[" + std::to_string(i) + "]";
+    return FieldError{field, field};
+  };
+  if (Status s = check_placement(built, params.geometry, name); !s.ok()) return s;
   store = std::move(built);
   return {};
 }
@@ -320,9 +246,12 @@ Status insert_from_file(const params::CaseParams& params, ParticleStore& store,
   const params::InsertionParams& insertion = params.insertion;
   if (insertion.file.empty()) return field_error("insertion.file", "must name a particle file");
   std::filesystem::path path(insertion.file);
-  if (path.is_relative() && !base_dir.empty()) path = std::filesystem::path(base_dir) / path;
+  const bool carried = !insertion.file_content.empty();  // the case holds the file itself
+  if (path.is_relative() && !base_dir.empty() && !carried)
+    path = std::filesystem::path(base_dir) / path;
   const std::string source = path.string();
-  const Result<ParticleFile> file = read_particle_file(source);
+  const Result<ParticleFile> file =
+      carried ? parse_particle_file(insertion.file_content, source) : read_particle_file(source);
   if (!file.ok()) return file.error();
   if (!is_positive(insertion.file_temperature)) {
     return field_error("insertion.file_temperature",
@@ -356,6 +285,15 @@ Status insert_from_file(const params::CaseParams& params, ParticleStore& store,
     built.add(p.position, p.velocity, p.angular_velocity, 0.5 * p.diameter, density, temperature,
               material);
   }
+  const auto name = [&](std::size_t i) {
+    const FileParticle& p = file->particles[i];
+    return FieldError{"particles.file.path", source + " line " + std::to_string(p.line) +
+                                                 " (particle id " + std::to_string(p.id) + ")"};
+  };
+  if (file->particles.empty())
+    return Error{"particles.file.path: " + source + " holds no sphere",
+                 {{"particles.file.path", source + " holds no sphere"}}};
+  if (Status s = check_placement(built, params.geometry, name); !s.ok()) return s;
   store = std::move(built);
   return {};
 }

@@ -14,10 +14,11 @@
 //    Store order: species 0's spheres first, then species 1's, …, whatever the placement
 //    order; velocities are zero and temperatures the species'.
 //  - explicit: CaseParams::insertion.particles as listed.
-//  - file: a CSV or LAMMPS data file (particle_file.h), a relative path taken from
-//    `base_dir`. LAMMPS types 1, 2, … map to materials through file_type_material (empty: all
-//    material 0); a CSV `material` column is used as given. Density and temperature come from
-//    the file where it has them, else from the material and file_temperature.
+//  - file: a CSV or LAMMPS data file (particle_file.h): its text when the case carries it
+//    (insertion.file_content, as every job on a server does), else read from disk, a relative
+//    path taken from `base_dir`. LAMMPS types 1, 2, … map to materials through file_type_material
+//    (empty: all material 0); a CSV `material` column is used as given. Density and temperature
+//    come from the file where it has them, else from the material and file_temperature.
 //
 // Masses and moments of inertia follow from the diameter and density (ParticleStore::add).
 

@@ -228,6 +228,7 @@ class LammpsReader {
     AtomLine atom;
     atom.line = line;
     FileParticle& p = atom.particle;
+    p.line = line;
     const auto id = parse_integer(tokens[0]);
     if (!id || *id < 1) {
       return line_error(source_, line,

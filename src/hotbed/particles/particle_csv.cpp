@@ -187,6 +187,7 @@ Result<ParticleFile> read_particle_csv(std::istream& in, const std::string& sour
     }
     FileParticle p;
     p.id = static_cast<std::int64_t>(file.particles.size()) + 1;
+    p.line = line;
     for (std::size_t k = 0; k < columns.size(); ++k) {
       if (auto status = store_csv_value(columns[k], fields[k], p, source, line); !status.ok()) {
         return status.error();

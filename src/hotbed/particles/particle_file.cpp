@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,12 +14,12 @@
 
 namespace hotbed::particles {
 
-Result<ParticleFileFormat> detect_particle_file_format(const std::string& path) {
-  if (text::lowercase(std::filesystem::path(path).extension().string()) == ".csv") {
+namespace {
+
+// The format by the name's extension, else by the first content line of `in`.
+ParticleFileFormat format_of(const std::string& name, std::istream& in) {
+  if (text::lowercase(std::filesystem::path(name).extension().string()) == ".csv")
     return ParticleFileFormat::kCsv;
-  }
-  std::ifstream in(path);
-  if (!in) return Error{"cannot open particle file " + text::in_quotes(path), {}};
   std::string line;
   while (std::getline(in, line)) {
     if (!text::is_content_line(line)) continue;
@@ -26,6 +27,22 @@ Result<ParticleFileFormat> detect_particle_file_format(const std::string& path) 
                                         : ParticleFileFormat::kLammpsData;
   }
   return ParticleFileFormat::kLammpsData;
+}
+
+}  // namespace
+
+Result<ParticleFileFormat> detect_particle_file_format(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Error{"cannot open particle file " + text::in_quotes(path), {}};
+  return format_of(path, in);
+}
+
+Result<ParticleFile> parse_particle_file(const std::string& text, const std::string& name) {
+  std::istringstream head(text);
+  const ParticleFileFormat format = format_of(name, head);
+  std::istringstream in(text);
+  return format == ParticleFileFormat::kCsv ? read_particle_csv(in, name)
+                                            : read_lammps_data(in, name);
 }
 
 Result<ParticleFile> read_particle_file(const std::string& path) {

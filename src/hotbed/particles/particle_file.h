@@ -28,6 +28,7 @@ struct FileParticle {
   int type = 0;                          ///< LAMMPS atom type (1-based); 0 for CSV
   std::optional<int> material;           ///< CSV `material` column (0-based index)
   std::optional<double> temperature;     ///< [K] when the file gives it
+  std::size_t line = 0;                  ///< the file line that describes it (1-based)
 };
 
 enum class ParticleFileFormat { kLammpsData, kCsv };
@@ -48,6 +49,10 @@ Result<ParticleFileFormat> detect_particle_file_format(const std::string& path);
 
 /// Reads the particle file at `path` in the format detect_particle_file_format() finds.
 Result<ParticleFile> read_particle_file(const std::string& path);
+
+/// Reads a particle file from its text, `name` standing for its path (the format as above,
+/// from name and text; errors name it).
+Result<ParticleFile> parse_particle_file(const std::string& text, const std::string& name);
 
 /// The store as file particles (ids 1…n in store order; density from mass and radius), e.g.
 /// to export a settled bed as a CSV start state.

@@ -62,9 +62,27 @@ void ParticleStore::permute(std::span<const std::int32_t> old_of_new) {
   });
 }
 
+void ParticleStore::select(std::span<const std::int32_t> old_of_new) {
+  const std::size_t kept = old_of_new.size();
+  for_each_field([&](const char*, auto field) {
+    using T = typename decltype(field)::element_type;
+    std::vector<T> selected(kept);
+    for (std::size_t k = 0; k < kept; ++k) selected[k] = field[old_of_new[k]];
+    std::copy(selected.begin(), selected.end(), field.begin());
+  });
+  resize(kept);  // drops the tail, which held copies
+}
+
 std::vector<std::int32_t> ParticleStore::index_by_id() const {
-  std::vector<std::int32_t> index(id.size());
-  for (std::size_t i = 0; i < id.size(); ++i) index[id[i]] = static_cast<std::int32_t>(i);
+  // Ids are unique and below the case's sphere count; the ones that left leave gaps.
+  std::int32_t max_id = -1;
+  for (std::int32_t i : id) max_id = std::max(max_id, i);
+  std::vector<std::int32_t> at(static_cast<std::size_t>(max_id + 1), -1);
+  for (std::size_t i = 0; i < id.size(); ++i) at[id[i]] = static_cast<std::int32_t>(i);
+  std::vector<std::int32_t> index;
+  index.reserve(id.size());
+  for (std::int32_t i : at)
+    if (i >= 0) index.push_back(i);
   return index;
 }
 

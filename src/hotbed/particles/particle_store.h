@@ -77,7 +77,12 @@ class ParticleStore {
   /// Reorders the spheres: new position k holds the sphere that was at old_of_new[k].
   void permute(std::span<const std::int32_t> old_of_new);
 
-  /// Indices of the spheres in id order: result[id] = current index.
+  /// Keeps only the spheres listed, in the order listed: new position k holds the sphere that
+  /// was at old_of_new[k]; the others are gone (e.g. elutriated).
+  void select(std::span<const std::int32_t> old_of_new);
+
+  /// Indices of the spheres in id order: result[k] is the current index of the sphere with the
+  /// k-th smallest id; while no sphere has left, that is result[id] = current index.
   std::vector<std::int32_t> index_by_id() const;
 
   /// Resizes every field to n (new entries zero; body −1; id = index).

@@ -1,5 +1,6 @@
 #include "hotbed/sim/checkpoint.h"
 
+#include <algorithm>
 #include <span>
 #include <string_view>
 #include <system_error>
@@ -110,6 +111,50 @@ Status read_gas(const Hdf5File& f, SimulationState& state) {
   return {};
 }
 
+// The spheres that left through the top, as columns under /elutriated/.
+Status write_elutriated(Hdf5File& f, const std::vector<particles::ElutriatedSphere>& spheres) {
+  std::vector<std::int32_t> id, material;
+  std::vector<double> time, mass, temperature;
+  for (const particles::ElutriatedSphere& e : spheres) {
+    id.push_back(e.id);
+    material.push_back(e.material);
+    time.push_back(e.time);
+    mass.push_back(e.mass);
+    temperature.push_back(e.temperature);
+  }
+  for (const Status& s : {f.write("/elutriated/id", std::span<const std::int32_t>(id)),
+                          f.write("/elutriated/material", std::span<const std::int32_t>(material)),
+                          f.write("/elutriated/time", std::span<const double>(time)),
+                          f.write("/elutriated/mass", std::span<const double>(mass)),
+                          f.write("/elutriated/temperature", std::span<const double>(temperature))})
+    if (!s.ok()) return s;
+  return {};
+}
+
+// A checkpoint written before spheres could leave has no /elutriated/: none left.
+Result<std::vector<particles::ElutriatedSphere>> read_elutriated(const Hdf5File& f) {
+  std::vector<particles::ElutriatedSphere> spheres;
+  auto present = f.children("/");
+  if (!present.ok()) return present.error();
+  if (std::find(present->begin(), present->end(), "elutriated") == present->end()) return spheres;
+  auto id = f.read<std::int32_t>("/elutriated/id");
+  auto material = f.read<std::int32_t>("/elutriated/material");
+  auto time = f.read<double>("/elutriated/time");
+  auto mass = f.read<double>("/elutriated/mass");
+  auto temperature = f.read<double>("/elutriated/temperature");
+  for (const Error* e :
+       {id.ok() ? nullptr : &id.error(), material.ok() ? nullptr : &material.error(),
+        time.ok() ? nullptr : &time.error(), mass.ok() ? nullptr : &mass.error(),
+        temperature.ok() ? nullptr : &temperature.error()})
+    if (e) return *e;
+  const std::size_t n = id->size();
+  if (material->size() != n || time->size() != n || mass->size() != n || temperature->size() != n)
+    return Error{"/elutriated: columns differ in length"};
+  for (std::size_t k = 0; k < n; ++k)
+    spheres.push_back({(*id)[k], (*time)[k], (*mass)[k], (*temperature)[k], (*material)[k]});
+  return spheres;
+}
+
 Result<std::size_t> length_of(const Hdf5File& file, const std::string& path) {
   auto dims = file.dimensions(path);
   if (!dims.ok()) return dims.error();
@@ -154,7 +199,7 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.write("/pending/ended_contact_times",
                   std::span<const double>(state.ended_contact_times)),
           f.write("/pending/judged_repulsion", std::span<const double>(state.judged_repulsion)),
-          write_gas(f, state)})
+          write_elutriated(f, state.elutriated), write_gas(f, state)})
       if (!s.ok()) return s;
     if (Status s = f.close(); !s.ok()) return s;
   }
@@ -169,6 +214,12 @@ Result<std::string> checkpoint_case_json(const std::filesystem::path& path) {
   auto file = Hdf5File::open(path);
   if (!file.ok()) return file.error();
   return file->read_attribute<std::string>("/", "case_json");
+}
+
+Result<std::string> checkpoint_version(const std::filesystem::path& path) {
+  auto file = Hdf5File::open(path);
+  if (!file.ok()) return file.error();
+  return file->read_attribute<std::string>("/", "hotbed_version");
 }
 
 Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, SimulationState& state) {
@@ -254,6 +305,9 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
     if (!values.ok()) return values.error();
     *target = std::move(*values);
   }
+  auto elutriated = read_elutriated(f);
+  if (!elutriated.ok()) return elutriated.error();
+  state.elutriated = std::move(*elutriated);
   return info;
 }
 

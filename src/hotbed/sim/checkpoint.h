@@ -12,6 +12,8 @@
 //   /walls/     shear (n·5 × 3), touching
 //   /pending/   ended_contact_times, judged_repulsion: what the next stats
 //               frame's distributions will count (since the last frame)
+//   /elutriated/ id, material, time, mass, temperature of each sphere that left through the
+//               open top (absent in older checkpoints: none left)
 //   /gas/       with gas: u, w, pressure, voidage, voidage_old, temperature (attrs nx, nz)
 // The file is written beside its final name and renamed, so a crash mid-write leaves the
 // previous checkpoint intact.
@@ -35,6 +37,9 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
 
 /// The case a checkpoint was written by (its root attribute case_json), without loading it.
 Result<std::string> checkpoint_case_json(const std::filesystem::path& path);
+
+/// The hotbed version that wrote the checkpoint at `path` (its hotbed_version attribute).
+Result<std::string> checkpoint_version(const std::filesystem::path& path);
 
 /// Loads a checkpoint into `state` (whose neighbour-list box and skin come from the case).
 Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, SimulationState& state);

@@ -8,6 +8,7 @@
 #include "hotbed/contact/contact_law.h"
 #include "hotbed/contact/contact_law_builder.h"
 #include "hotbed/neighbor/spatial_order.h"
+#include "hotbed/sim/elutriation.h"
 
 namespace hotbed::sim {
 
@@ -137,6 +138,7 @@ bool DemStepper::integrate_first_half(SimulationState& s) {
   const double half = 0.5 * dt_;
   const auto& x_build = s.neighbors.positions_at_build();
   const double limit2 = 0.25 * s.neighbors.skin() * s.neighbors.skin();
+  const double outlet = box_hi_.z();
   bool moved_far = x_build.size() != p.size();
   // The displacement check of the Verlet list rides along with the drift.
 #pragma omp parallel for schedule(static) num_threads(team_) reduction(|| : moved_far)
@@ -151,12 +153,14 @@ bool DemStepper::integrate_first_half(SimulationState& s) {
       p.velocity[i] = v;
       p.position[i] = x;
       add_scaled(p.angular_velocity[i], half / p.inertia[i], p.torque[i]);
+      moved_far = moved_far || above_outlet(x.z(), outlet);  // it leaves at the rebuild
     }
     moved_far = moved_far || (x - x_build[i]).squaredNorm() > limit2;
   }
   if (s.bodies.size() > 0) {
     bodies::initial_integrate(s.bodies, p, dt_, rotation_);
     moved_far = moved_far || s.neighbors.needs_rebuild(p.position);
+    for (const Vec3& c : s.bodies.position) moved_far = moved_far || above_outlet(c.z(), outlet);
   }
   return moved_far;
 }
@@ -164,7 +168,15 @@ bool DemStepper::integrate_first_half(SimulationState& s) {
 void DemStepper::rebuild_neighbors(SimulationState& s) {
   const std::vector<std::int64_t> old_offsets = s.neighbors.offsets();
   const std::vector<std::int32_t> old_neighbors = s.neighbors.neighbors();
-  const std::vector<std::int32_t> new_of_old = sort_spatially(s);
+  // Spheres above the outlet leave first; the sort then orders the ones that stay.
+  std::vector<std::int32_t> new_of_old = remove_elutriated(s, box_hi_.z());
+  const std::vector<std::int32_t> sorted = sort_spatially(s);
+  if (new_of_old.empty()) {
+    new_of_old = sorted;
+  } else {
+    for (std::int32_t& k : new_of_old)
+      if (k >= 0) k = sorted[static_cast<std::size_t>(k)];
+  }
   s.neighbors.build(s.particles.position, s.particles.radius);
   s.pairs.remap(old_offsets, old_neighbors, new_of_old, s.neighbors);
 }
@@ -177,17 +189,7 @@ std::vector<std::int32_t> DemStepper::sort_spatially(SimulationState& s) const {
       neighbor::spatial_order(p.position, box_lo_, box_hi_, 2.0 * r_max + s.neighbors.skin());
   const std::vector<std::int32_t> new_of_old = neighbor::invert_permutation(old_of_new);
   p.permute(old_of_new);
-  // Per-sphere wall history moves with its sphere.
-  std::vector<Vec3> wall_shear(s.wall_shear.size());
-  std::vector<std::uint8_t> wall_touching(s.wall_touching.size());
-  for (std::size_t k = 0; k < old_of_new.size(); ++k)
-    for (int w = 0; w < contact::kWallSlots; ++w) {
-      const std::size_t from = static_cast<std::size_t>(old_of_new[k]) * contact::kWallSlots + w;
-      wall_shear[k * contact::kWallSlots + w] = s.wall_shear[from];
-      wall_touching[k * contact::kWallSlots + w] = s.wall_touching[from];
-    }
-  s.wall_shear = std::move(wall_shear);
-  s.wall_touching = std::move(wall_touching);
+  s.reorder_wall_history(old_of_new);  // per-sphere wall history moves with its sphere
   for (auto& member : s.bodies.member_particle) member = new_of_old[member];
   return new_of_old;
 }

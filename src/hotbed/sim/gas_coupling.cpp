@@ -25,6 +25,10 @@ double GasCoupling::particle_enthalpy(const SimulationState& s) const {
   const auto& p = s.particles;
   for (std::size_t i = 0; i < p.size(); ++i)
     h += p.mass[i] * heat_->particle_heat_capacity()[p.material[i]] * p.temperature[i];
+  // Those that left through the top took their enthalpy with them; it still counts, so that
+  // the balance of the spheres' enthalpy closes against the heat the gas gave them.
+  for (const particles::ElutriatedSphere& e : s.elutriated)
+    h += e.mass * heat_->particle_heat_capacity()[e.material] * e.temperature;
   return h;
 }
 

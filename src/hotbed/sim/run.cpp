@@ -15,6 +15,7 @@
 #include "hotbed/sim/case_validation.h"
 #include "hotbed/sim/checkpoint.h"
 #include "hotbed/sim/dem_stepper.h"
+#include "hotbed/sim/elutriation.h"
 #include "hotbed/sim/gas_coupling.h"
 #include "hotbed/stats/log_histogram.h"
 #include "hotbed/stats/temperature_profiles.h"
@@ -73,7 +74,9 @@ io::TimeseriesRow dem_columns(const stats::FrameStats& f, double merge_energy_lo
       .add("largest_agglomerate", f.largest_agglomerate)
       .add("mean_particle_temperature", f.mean_particle_temperature)
       .add("max_particle_temperature", f.max_particle_temperature)
-      .add("merge_energy_loss", merge_energy_loss);
+      .add("merge_energy_loss", merge_energy_loss)
+      .add("elutriated_spheres", f.elutriated_spheres)
+      .add("elutriated_mass", f.elutriated_mass);
   return row;
 }
 
@@ -243,13 +246,14 @@ Status Runner::start_from_state() {
                  {{"start_state", "no readable checkpoint at " + path->string()}}};
   auto info = read_checkpoint(*path, state_);
   if (!info.ok()) return Error{"start_state: " + info.error().message};
+  // The case describes every sphere of the start, those that have left through the top too.
   const long long described = params::described_particles(p_.insertion);
-  if (described >= 0 && static_cast<long long>(state_.particles.size()) != described)
-    return Error{"start_state: " + path->string() + " holds " +
-                     std::to_string(state_.particles.size()) + " spheres, the case describes " +
-                     std::to_string(described),
-                 {{"particles", "must describe the start state's " +
-                                    std::to_string(state_.particles.size()) + " spheres"}}};
+  const long long held = static_cast<long long>(state_.particles.size() + state_.elutriated.size());
+  if (described >= 0 && held != described)
+    return Error{
+        "start_state: " + path->string() + " holds " + std::to_string(held) +
+            " spheres, the case describes " + std::to_string(described),
+        {{"particles", "must describe the start state's " + std::to_string(held) + " spheres"}}};
   const double source_time = state_.time;
   const std::int64_t source_step = state_.step;
   // This run's own clock, frames, counters and energy ledger; the state itself stays.
@@ -296,6 +300,8 @@ Status Runner::emit_frame() {
   f.step = state_.step;
   f.phase = phase();
   f.bed = bed_stats();
+  f.elutriated_spheres = static_cast<std::int64_t>(state_.elutriated.size());
+  f.elutriated_mass = elutriated_mass(state_);
   if (gas_) f.gas_outlet_temperature = stats::gas_outlet_temperature(state_.gas);
   if (f.bed && gas_flows() && state_.step > schedule_.settle_steps) {
     f.defluidization = stats::defluidization(state_.particles, state_.gas.grid, *f.bed);
@@ -362,6 +368,8 @@ void Runner::add_profiles(stats::FrameStats& f) const {
 Status Runner::write_frame(const stats::FrameStats& f) {
   if (Status s = results_->append_timeseries(timeseries_row(f, state_.merge_energy_loss)); !s.ok())
     return s;
+  if (!state_.elutriated.empty())
+    if (Status s = results_->write_elutriated(state_.elutriated); !s.ok()) return s;
   if (f.profiles) {
     const stats::VerticalProfiles& v = *f.profiles;
     for (const auto& [name, values] :
@@ -434,8 +442,9 @@ Status Runner::write_snapshot() {
   const std::vector<std::int32_t> at = p.index_by_id();
   std::vector<Vec3> x(at.size()), v(at.size());
   std::vector<double> r(at.size()), t(at.size());
-  std::vector<std::int32_t> body(at.size());
+  std::vector<std::int32_t> body(at.size()), id(at.size());
   for (std::size_t k = 0; k < at.size(); ++k) {
+    id[k] = p.id[at[k]];
     x[k] = p.position[at[k]];
     v[k] = p.velocity[at[k]];
     r[k] = p.radius[at[k]];
@@ -444,7 +453,7 @@ Status Runner::write_snapshot() {
   }
   if (Status s = results_->write_snapshot(
           static_cast<int>(state_.snapshots_written), state_.time,
-          io::SnapshotData{x, v, r, t, body, gas_ ? &state_.gas : nullptr});
+          io::SnapshotData{x, v, r, t, body, gas_ ? &state_.gas : nullptr, id});
       !s.ok())
     return s;
   ++state_.snapshots_written;

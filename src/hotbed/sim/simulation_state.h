@@ -3,6 +3,7 @@
 // restart reproduces the uninterrupted run bit for bit for the same thread count.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "hotbed/bodies/body_store.h"
@@ -12,6 +13,7 @@
 #include "hotbed/energy/gas_energy_solver.h"
 #include "hotbed/gas/gas_field.h"
 #include "hotbed/neighbor/verlet_list.h"
+#include "hotbed/particles/elutriated_sphere.h"
 #include "hotbed/particles/particle_store.h"
 
 namespace hotbed::sim {
@@ -33,6 +35,8 @@ struct SimulationState {
   /// Since the last stats frame: durations of the sphere–sphere contacts that ended [s], and
   /// f_rep,max = kn δmax of the bridged contacts judged [N].
   std::vector<double> ended_contact_times, judged_repulsion;
+  /// Spheres that left through the open top, in the order they left (sim/elutriation.h).
+  std::vector<particles::ElutriatedSphere> elutriated;
   gas::GasField gas;  ///< no cells without gas; solved once settling has ended
   /// With energy: the gas energy ledger since gas-on, and the enthalpies at gas-on [J].
   energy::EnergyLedger energy_ledger;
@@ -44,6 +48,21 @@ struct SimulationState {
   void reset_wall_history() {
     wall_shear.assign(particles.size() * contact::kWallSlots, Vec3::Zero());
     wall_touching.assign(particles.size() * contact::kWallSlots, 0);
+  }
+
+  /// Moves the per-sphere wall history with a reordering of the spheres: new sphere k takes
+  /// the history of old sphere old_of_new[k]; spheres not listed lose theirs.
+  void reorder_wall_history(std::span<const std::int32_t> old_of_new) {
+    std::vector<Vec3> shear(old_of_new.size() * contact::kWallSlots);
+    std::vector<std::uint8_t> touching(shear.size());
+    for (std::size_t k = 0; k < old_of_new.size(); ++k)
+      for (int w = 0; w < contact::kWallSlots; ++w) {
+        const std::size_t from = static_cast<std::size_t>(old_of_new[k]) * contact::kWallSlots + w;
+        shear[k * contact::kWallSlots + w] = wall_shear[from];
+        touching[k * contact::kWallSlots + w] = wall_touching[from];
+      }
+    wall_shear = std::move(shear);
+    wall_touching = std::move(touching);
   }
 };
 

@@ -56,6 +56,9 @@ struct FrameStats {
   /// With solid bridges: touching contacts with a bridge, and pairs sintered so far.
   std::optional<std::int64_t> bridges;
   std::int64_t sintered_pairs = 0;
+  /// Spheres that have left through the open top so far, and their mass [kg].
+  std::int64_t elutriated_spheres = 0;
+  double elutriated_mass = 0.0;
   /// Agglomerates (bodies of two or more spheres) by mass, log bins [kg].
   Histogram agglomerate_mass;
   /// Durations of the contacts that ended since the previous frame, log bins [s].
