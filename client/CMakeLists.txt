@@ -2,7 +2,7 @@
 # talk to hotbed-server over gRPC.
 file(GLOB HOTBED_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(hotbed ${HOTBED_CLI_SOURCES})
-target_link_libraries(hotbed PRIVATE hotbed_engine hotbed_grpc hotbed_server_core CLI11::CLI11)
+target_link_libraries(hotbed PRIVATE hotbed_engine hotbed_grpc hotbed_server_events CLI11::CLI11)
 
 # The Python package's protobuf and gRPC modules (client/python/generate_stubs.py), generated
 # into BUILD/python/hotbed/_generated at build time and never into the source tree. Use the

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "hotbed/core/json_quote.h"
+#include "hotbed/stats/frame_columns.h"
 
 namespace hotbed::cli {
 
@@ -24,22 +25,24 @@ std::string format_duration(double seconds) {
 
 namespace {
 
-// The fluidization fields of a frame as JSON members (",\"name\":value…"); ΔP and its ratio only
-// once the gas flows (JSON has no NaN).
-std::string bed_json(const stats::FrameStats& f) {
-  if (!f.bed) return "";
-  char text[256];
+// The frame's columns (stats/frame_columns.h) as JSON members ",\"field\":value…", by their
+// stream names; a column without a value yet (NaN: JSON has none) is left out.
+std::string columns_json(const stats::FrameStats& f) {
   std::string out;
-  if (std::isfinite(f.bed->pressure_drop)) {
-    std::snprintf(text, sizeof text, ",\"pressure_drop_pa\":%.6g,\"pressure_drop_ratio\":%.6g",
-                  f.bed->pressure_drop, f.bed->pressure_drop_ratio);
-    out += text;
-  }
-  std::snprintf(text, sizeof text, ",\"bed_height_m\":%.6g,\"bubble_fraction\":%.6g",
-                f.bed->bed_height, f.bed->bubble_fraction);
-  out += text;
-  if (f.defluidization) {
-    std::snprintf(text, sizeof text, ",\"defluidization_index\":%.4g", f.defluidization->index);
+  char text[128];
+  for (const stats::FrameColumn& column : stats::frame_columns()) {
+    if (column.stream_field.empty()) continue;
+    const auto value = column.get(f);
+    if (!value) continue;
+    if (std::holds_alternative<std::int64_t>(*value)) {
+      std::snprintf(text, sizeof text, ",\"%.*s\":%lld", static_cast<int>(column.stream_field.size()),
+                    column.stream_field.data(), static_cast<long long>(std::get<std::int64_t>(*value)));
+    } else if (std::isfinite(std::get<double>(*value))) {
+      std::snprintf(text, sizeof text, ",\"%.*s\":%.9g", static_cast<int>(column.stream_field.size()),
+                    column.stream_field.data(), std::get<double>(*value));
+    } else {
+      continue;
+    }
     out += text;
   }
   return out;
@@ -55,20 +58,10 @@ void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& 
   const double remaining_steps = static_cast<double>(p.total_steps - p.step);
   if (json_) {
     std::fprintf(out_,
-                 "{\"event\":\"frame\",\"time_s\":%.6g,\"step\":%lld,\"total_steps\":%lld,"
-                 "\"phase\":\"%s\",\"contacts\":%lld,\"wall_contacts\":%lld,"
-                 "\"kinetic_energy_j\":%.6g,\"agglomerate_count\":%lld,"
-                 "\"particles_in_agglomerates\":%lld,\"largest_agglomerate\":%lld,"
-                 "\"mean_particle_temperature_k\":%.6g,\"elutriated_spheres\":%lld,"
+                 "{\"event\":\"frame\",\"phase\":\"%s\",\"total_steps\":%lld,"
                  "\"particle_steps_per_s\":%.4g%s}\n",
-                 f.time, static_cast<long long>(p.step), static_cast<long long>(p.total_steps),
-                 f.phase == 0 ? "SETTLING" : "RUNNING", static_cast<long long>(f.contacts),
-                 static_cast<long long>(f.wall_contacts), f.kinetic_energy,
-                 static_cast<long long>(f.agglomerate_count),
-                 static_cast<long long>(f.particles_in_agglomerates),
-                 static_cast<long long>(f.largest_agglomerate), f.mean_particle_temperature,
-                 static_cast<long long>(f.elutriated_spheres), p.particle_steps_per_second,
-                 bed_json(f).c_str());
+                 f.phase == 0 ? "SETTLING" : "RUNNING", static_cast<long long>(p.total_steps),
+                 p.particle_steps_per_second, columns_json(f).c_str());
     std::fflush(out_);
     return;
   }

@@ -166,7 +166,7 @@ int run_case(const RunArgs& args) {
         "\"wall_seconds\":%.3f,\"gas_seconds\":%.3f,\"coupling_seconds\":%.3f,"
         "\"heat_seconds\":%.3f,\"output_seconds\":%.3f,"
         "\"particle_steps_per_s\":%.4g,\"output\":%s}\n",
-        completed ? "SUCCEEDED" : "STOPPED", summary->time, static_cast<long long>(summary->steps),
+        completed ? "SUCCEEDED" : "INTERRUPTED", summary->time, static_cast<long long>(summary->steps),
         summary->wall_seconds, summary->gas_seconds, summary->coupling_seconds,
         summary->heat_seconds, summary->output_seconds, rate,
         hotbed::json_quote(args.output_dir).c_str());

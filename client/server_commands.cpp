@@ -23,6 +23,7 @@
 #include "hotbed/case/to_params.h"
 #include "hotbed/case/utf8_fields.h"
 #include "hotbed/core/json_quote.h"
+#include "server/events/stream_columns.h"
 #include "hotbed/core/sha256.h"
 #include "progress_printer.h"
 #include "server_connection.h"
@@ -60,28 +61,7 @@ std::string new_request_id() {
 // The engine's statistics of a streamed frame, for the progress display.
 void show_frame(ProgressPrinter& printer, const v1::StatsFrame& s) {
   stats::FrameStats f;
-  f.time = s.time_s();
-  f.step = s.step();
-  f.phase = s.phase() == v1::RUN_PHASE_SETTLING ? 0 : 1;
-  f.contacts = s.contacts();
-  f.wall_contacts = s.wall_contacts();
-  f.kinetic_energy = s.kinetic_energy_j();
-  f.agglomerate_count = s.agglomerate_count();
-  f.particles_in_agglomerates = s.particles_in_agglomerates();
-  f.largest_agglomerate = s.largest_agglomerate();
-  f.mean_particle_temperature = s.mean_particle_temperature_k();
-  f.max_particle_temperature = s.max_particle_temperature_k();
-  f.elutriated_spheres = s.elutriated_spheres();
-  f.elutriated_mass = s.elutriated_mass_kg();
-  if (s.has_bed_height_m()) {
-    stats::BedStats bed;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    bed.pressure_drop = s.has_pressure_drop_pa() ? s.pressure_drop_pa() : nan;
-    bed.pressure_drop_ratio = s.has_pressure_drop_ratio() ? s.pressure_drop_ratio() : nan;
-    bed.bed_height = s.bed_height_m();
-    bed.bubble_fraction = s.bubble_fraction();
-    f.bed = bed;
-  }
+  server::read_stream_columns(s, f);
   sim::Progress p;
   p.step = s.progress().step();
   p.total_steps = s.progress().total_steps();

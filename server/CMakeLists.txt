@@ -10,13 +10,13 @@ add_library(hotbed_server_core STATIC ${server_core_sources})
 target_include_directories(hotbed_server_core PUBLIC ${PROJECT_SOURCE_DIR})
 # SQLiteCpp's imported target brings SQLite::SQLite3, Threads and dl with it. Public so that
 # tests can inspect the database file directly.
-target_link_libraries(hotbed_server_core PUBLIC hotbed_core SQLiteCpp)
+target_link_libraries(hotbed_server_core PUBLIC hotbed_core SQLiteCpp spdlog::spdlog)
 
 # hotbed_server_events: job states and StateChange events as service.proto spells them, shared
 # by the workers and the service.
 file(GLOB server_events_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/events/*.cpp)
 add_library(hotbed_server_events STATIC ${server_events_sources})
-target_link_libraries(hotbed_server_events PUBLIC hotbed_server_core hotbed_proto)
+target_link_libraries(hotbed_server_events PUBLIC hotbed_server_core hotbed_proto hotbed_stats)
 
 # hotbed_server_worker: the worker pool that runs jobs with the engine (no gRPC).
 file(GLOB server_worker_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worker/*.cpp)

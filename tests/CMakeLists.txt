@@ -27,6 +27,9 @@ foreach(tier unit physics service reliability slow)
     if(stem MATCHES "^server_service_with_workers")  # the service with real workers
       target_link_libraries(${target} PRIVATE hotbed_server_worker)
     endif()
+    if(stem MATCHES "^server_events_")  # server_events_*.cpp: proto ↔ engine statistics
+      target_link_libraries(${target} PRIVATE hotbed_server_events)
+    endif()
     if(stem MATCHES "^server_worker_")  # server_worker_*.cpp: the worker pool, with the engine
       target_link_libraries(${target} PRIVATE hotbed_server_worker)
     endif()
@@ -108,6 +111,13 @@ if(TARGET hotbed_python_stubs)
                    $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed>)
   set_tests_properties(reliability.particle_file_jobs PROPERTIES
     LABELS reliability TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${CMAKE_CURRENT_SOURCE_DIR}/support:${HOTBED_PYTHON_DIR}")
+  # The data directory on a full disk (a tmpfs mounted by the test, as root).
+  add_test(NAME reliability.full_disk
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_full_disk.py
+                   $<TARGET_FILE:hotbed-server>)
+  set_tests_properties(reliability.full_disk PROPERTIES
+    LABELS reliability TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${CMAKE_CURRENT_SOURCE_DIR}/support:${HOTBED_PYTHON_DIR}")
   # Hundreds of malformed cases through validate, submit and a local run (about 30 s).
   add_test(NAME reliability.malformed_cases

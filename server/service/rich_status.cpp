@@ -88,6 +88,8 @@ grpc::Status from_store_error(const StoreError& error, const std::string& job_id
       return already_exists(job_id, error.message);
     case ErrorCode::kFailedPrecondition:
       return job_state_precondition(job_id, error.message);
+    case ErrorCode::kResourceExhausted:
+      return resource_exhausted("disk", error.message);
     case ErrorCode::kInternal:
       break;
   }

@@ -1,6 +1,7 @@
 #include "server/service/simulation_service.h"
 
 #include <google/protobuf/util/time_util.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <fstream>
@@ -178,6 +179,21 @@ grpc::Status SimulationService::submit(const std::string& owner,
   check_start_state(owner, check);
   for (auto& v : check.violations) errors.push_back(std::move(v));
   if (!errors.empty()) return invalid_argument("invalid SubmitJobRequest", errors);
+
+  // A full disk takes no new job: the reserve kept for recording failures must be back first.
+  if (DiskReserve& reserve = ctx_.store.disk_reserve(); !reserve.restore()) {
+    const auto free = reserve.free_bytes();
+    const std::string message =
+        "the disk of the data directory " + ctx_.store.data_dir().string() + " is full (" +
+        (free ? std::to_string(*free) : std::string("unknown")) +
+        " bytes free); the server "
+        "takes new jobs again once " +
+        std::to_string(DiskReserve::kReserveBytes + DiskReserve::kFreeMargin) +
+        " bytes are free (delete finished jobs, or free space on that disk)";
+    spdlog::warn("event=submit_refused reason=disk_full data={} free_bytes={}",
+                 ctx_.store.data_dir().string(), free ? *free : 0);
+    return resource_exhausted("disk", message);
+  }
 
   if (ctx_.options.limits.max_queued_jobs > 0) {
     auto counts = ctx_.store.count_by_state();

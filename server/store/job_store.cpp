@@ -1,6 +1,8 @@
 #include "server/store/job_store.h"
 
 #include <SQLiteCpp/SQLiteCpp.h>
+#include <spdlog/spdlog.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <array>
@@ -186,20 +188,37 @@ std::optional<std::int64_t> optional_int(const SQLite::Column& c) {
 struct JobStore::Impl {
   explicit Impl(std::filesystem::path dir)
       : data_dir(std::move(dir)),
-        db(data_dir / "hotbed.db", SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE, kBusyTimeoutMs) {
+        db(data_dir / "hotbed.db", SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE, kBusyTimeoutMs),
+        reserve(data_dir) {
     std::random_device device;
     rng.seed((std::uint64_t{device()} << 32) ^ device());
   }
 
   // Runs `body` under the lock, turning any exception (SQLite, file system, memory) into an
-  // INTERNAL error so none escapes the API.
+  // INTERNAL error so none escapes the API. A full disk releases the reserve and runs `body`
+  // once more (disk_reserve.h); full even then, it is RESOURCE_EXHAUSTED naming the disk.
+  // `record` marks the writes that say what became of a job (its transitions, a cancel, a
+  // delete): only they may spend the reserve.
   template <typename F>
-  auto guarded(const char* what, F&& body) -> decltype(body()) {
+  auto guarded(const char* what, F&& body, bool record = false) -> decltype(body()) {
     std::lock_guard lock(mutex);
-    try {
-      return body();
-    } catch (const std::exception& e) {
-      return internal(what, e.what());
+    for (int attempt = 0;; ++attempt) {
+      try {
+        return body();
+      } catch (const SQLite::Exception& e) {
+        if (e.getErrorCode() != SQLITE_FULL) return internal(what, e.what());
+        if (record && attempt == 0 && reserve.release()) {
+          spdlog::error("event=disk_full data={} during={} action=reserve_released",
+                        data_dir.string(), what);
+          continue;
+        }
+        spdlog::error("event=disk_full data={} during={}", data_dir.string(), what);
+        return StoreError{ErrorCode::kResourceExhausted,
+                          std::string(what) + ": the disk of the data directory " +
+                              data_dir.string() + " is full (" + e.what() + ")"};
+      } catch (const std::exception& e) {
+        return internal(what, e.what());
+      }
     }
   }
 
@@ -301,6 +320,7 @@ WHERE id = ?4)sql");
   std::filesystem::path data_dir;
   std::mutex mutex;
   SQLite::Database db;
+  DiskReserve reserve;
   std::mt19937_64 rng;
 };
 
@@ -308,6 +328,8 @@ JobStore::JobStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 JobStore::~JobStore() = default;
 
 const std::filesystem::path& JobStore::data_dir() const { return impl_->data_dir; }
+
+DiskReserve& JobStore::disk_reserve() { return impl_->reserve; }
 
 StoreResult<std::unique_ptr<JobStore>> JobStore::open(const std::filesystem::path& data_dir) {
   if (data_dir.empty()) return invalid({{"data_dir", "must not be empty, got \"\""}});
@@ -470,95 +492,104 @@ StoreResult<JobPage> JobStore::list(const std::string& owner, const ListFilter& 
 
 StoreResult<JobRecord> JobStore::cancel(const std::string& owner, const std::string& id,
                                         const std::string& message) {
-  return impl_->guarded("cancel", [&]() -> StoreResult<JobRecord> {
-    std::vector<FieldError> errors;
-    check_owner(errors, owner);
-    check_job_id(errors, id);
-    if (!errors.empty()) return invalid(std::move(errors));
-    SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
-    auto job = impl_->find(id, &owner);
-    if (!job) return not_found(id);
-    switch (job->state) {
-      case JobState::kQueued:
-        impl_->set_state(id, JobState::kCancelled, message);
-        break;
-      case JobState::kRunning: {
-        SQLite::Statement q(impl_->db,
-                            "UPDATE jobs SET cancel_requested = 1, message = ? WHERE id = ?");
-        q.bind(1, message);
-        q.bind(2, id);
-        q.exec();
-        break;
-      }
-      case JobState::kCancelled:
-        return std::move(*job);  // a retried cancel is not an error
-      case JobState::kSucceeded:
-      case JobState::kFailed:
-        return precondition("job " + id + " is " + state_text(job->state) +
-                            "; only QUEUED or RUNNING jobs can be cancelled");
-    }
-    txn.commit();
-    return *impl_->find(id);
-  });
+  return impl_->guarded(
+      "cancel",
+      [&]() -> StoreResult<JobRecord> {
+        std::vector<FieldError> errors;
+        check_owner(errors, owner);
+        check_job_id(errors, id);
+        if (!errors.empty()) return invalid(std::move(errors));
+        SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
+        auto job = impl_->find(id, &owner);
+        if (!job) return not_found(id);
+        switch (job->state) {
+          case JobState::kQueued:
+            impl_->set_state(id, JobState::kCancelled, message);
+            break;
+          case JobState::kRunning: {
+            SQLite::Statement q(impl_->db,
+                                "UPDATE jobs SET cancel_requested = 1, message = ? WHERE id = ?");
+            q.bind(1, message);
+            q.bind(2, id);
+            q.exec();
+            break;
+          }
+          case JobState::kCancelled:
+            return std::move(*job);  // a retried cancel is not an error
+          case JobState::kSucceeded:
+          case JobState::kFailed:
+            return precondition("job " + id + " is " + state_text(job->state) +
+                                "; only QUEUED or RUNNING jobs can be cancelled");
+        }
+        txn.commit();
+        return *impl_->find(id);
+      },
+      /*record=*/true);
 }
 
 StoreStatus JobStore::remove(const std::string& owner, const std::string& id) {
-  return impl_->guarded("remove", [&]() -> StoreStatus {
-    std::vector<FieldError> errors;
-    check_owner(errors, owner);
-    check_job_id(errors, id);
-    if (!errors.empty()) return invalid(std::move(errors));
-    {
-      SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
-      auto job = impl_->find(id, &owner);
-      if (!job) return not_found(id);
-      if (job->state == JobState::kRunning) {
-        return precondition("job " + id +
-                            " is RUNNING; cancel it and wait for it to end before deleting it");
-      }
-      SQLite::Statement events(impl_->db, "DELETE FROM job_events WHERE job_id = ?");
-      events.bind(1, id);
-      events.exec();
-      SQLite::Statement jobs(impl_->db, "DELETE FROM jobs WHERE id = ?");
-      jobs.bind(1, id);
-      jobs.exec();
-      txn.commit();
-    }
-    // Files after rows: a crash in between leaves an orphan directory (remove_orphan_dirs),
-    // never a job whose files are gone.
-    std::error_code ec;
-    const auto dir = impl_->data_dir / "jobs" / id;
-    std::filesystem::remove_all(dir, ec);
-    if (ec) {
-      return internal("remove", "job " + id + " is deleted but " + shown(dir.string()) +
-                                    " could not be removed: " + ec.message());
-    }
-    return {};
-  });
+  return impl_->guarded(
+      "remove",
+      [&]() -> StoreStatus {
+        std::vector<FieldError> errors;
+        check_owner(errors, owner);
+        check_job_id(errors, id);
+        if (!errors.empty()) return invalid(std::move(errors));
+        {
+          SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
+          auto job = impl_->find(id, &owner);
+          if (!job) return not_found(id);
+          if (job->state == JobState::kRunning) {
+            return precondition("job " + id +
+                                " is RUNNING; cancel it and wait for it to end before deleting it");
+          }
+          SQLite::Statement events(impl_->db, "DELETE FROM job_events WHERE job_id = ?");
+          events.bind(1, id);
+          events.exec();
+          SQLite::Statement jobs(impl_->db, "DELETE FROM jobs WHERE id = ?");
+          jobs.bind(1, id);
+          jobs.exec();
+          txn.commit();
+        }
+        // Files after rows: a crash in between leaves an orphan directory (remove_orphan_dirs),
+        // never a job whose files are gone.
+        std::error_code ec;
+        const auto dir = impl_->data_dir / "jobs" / id;
+        std::filesystem::remove_all(dir, ec);
+        if (ec) {
+          return internal("remove", "job " + id + " is deleted but " + shown(dir.string()) +
+                                        " could not be removed: " + ec.message());
+        }
+        return {};
+      },
+      /*record=*/true);
 }
 
 StoreResult<JobRecord> JobStore::transition(const std::string& id, JobState from, JobState to,
                                             const std::string& message) {
-  return impl_->guarded("transition", [&]() -> StoreResult<JobRecord> {
-    std::vector<FieldError> errors;
-    check_job_id(errors, id);
-    if (!errors.empty()) return invalid(std::move(errors));
-    if (!allowed(from, to)) {
-      return precondition("job " + id + ": " + state_text(from) + " -> " + state_text(to) +
-                          " is not a legal transition");
-    }
-    SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
-    auto job = impl_->find(id);
-    if (!job) return not_found(id);
-    if (job->state != from) {
-      return precondition("job " + id + " is " + state_text(job->state) + ", not " +
-                          state_text(from) + "; cannot go " + state_text(from) + " -> " +
-                          state_text(to));
-    }
-    impl_->set_state(id, to, message);
-    txn.commit();
-    return *impl_->find(id);
-  });
+  return impl_->guarded(
+      "transition",
+      [&]() -> StoreResult<JobRecord> {
+        std::vector<FieldError> errors;
+        check_job_id(errors, id);
+        if (!errors.empty()) return invalid(std::move(errors));
+        if (!allowed(from, to)) {
+          return precondition("job " + id + ": " + state_text(from) + " -> " + state_text(to) +
+                              " is not a legal transition");
+        }
+        SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
+        auto job = impl_->find(id);
+        if (!job) return not_found(id);
+        if (job->state != from) {
+          return precondition("job " + id + " is " + state_text(job->state) + ", not " +
+                              state_text(from) + "; cannot go " + state_text(from) + " -> " +
+                              state_text(to));
+        }
+        impl_->set_state(id, to, message);
+        txn.commit();
+        return *impl_->find(id);
+      },
+      /*record=*/true);
 }
 
 StoreResult<std::optional<JobRecord>> JobStore::next_queued() {
@@ -582,31 +613,34 @@ ORDER BY ord LIMIT 1)sql");
 }
 
 StoreResult<std::vector<JobRecord>> JobStore::requeue_running() {
-  return impl_->guarded("requeue_running", [&]() -> StoreResult<std::vector<JobRecord>> {
-    SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
-    std::vector<std::pair<std::string, bool>> running;  // id, cancel requested
-    {
-      SQLite::Statement q(impl_->db,
-                          "SELECT id, cancel_requested FROM jobs WHERE state = 'RUNNING' "
-                          "ORDER BY ord");
-      while (q.executeStep()) {
-        running.emplace_back(q.getColumn(0).getString(), q.getColumn(1).getInt() != 0);
-      }
-    }
-    for (const auto& [id, cancelled] : running) {
-      if (cancelled) {
-        impl_->set_state(id, JobState::kCancelled, "cancelled; the server restarted meanwhile");
-      } else {
-        impl_->set_state(id, JobState::kQueued, "requeued after a server restart");
-      }
-    }
-    txn.commit();
-    std::vector<JobRecord> requeued;
-    for (const auto& [id, cancelled] : running) {
-      if (!cancelled) requeued.push_back(*impl_->find(id));
-    }
-    return requeued;
-  });
+  return impl_->guarded(
+      "requeue_running",
+      [&]() -> StoreResult<std::vector<JobRecord>> {
+        SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
+        std::vector<std::pair<std::string, bool>> running;  // id, cancel requested
+        {
+          SQLite::Statement q(impl_->db,
+                              "SELECT id, cancel_requested FROM jobs WHERE state = 'RUNNING' "
+                              "ORDER BY ord");
+          while (q.executeStep()) {
+            running.emplace_back(q.getColumn(0).getString(), q.getColumn(1).getInt() != 0);
+          }
+        }
+        for (const auto& [id, cancelled] : running) {
+          if (cancelled) {
+            impl_->set_state(id, JobState::kCancelled, "cancelled; the server restarted meanwhile");
+          } else {
+            impl_->set_state(id, JobState::kQueued, "requeued after a server restart");
+          }
+        }
+        txn.commit();
+        std::vector<JobRecord> requeued;
+        for (const auto& [id, cancelled] : running) {
+          if (!cancelled) requeued.push_back(*impl_->find(id));
+        }
+        return requeued;
+      },
+      /*record=*/true);
 }
 
 StoreStatus JobStore::update_progress(const std::string& id, const JobProgress& progress) {

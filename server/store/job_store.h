@@ -22,6 +22,7 @@
 
 #include "hotbed/core/job_id.h"
 #include "server/queue/job_state.h"
+#include "server/store/disk_reserve.h"
 #include "server/store/store_error.h"
 
 namespace hotbed::server {
@@ -109,6 +110,9 @@ class JobStore {
 
   /// The data directory given to open().
   const std::filesystem::path& data_dir() const;
+
+  /// The room held in reserve on the data directory's disk (disk_reserve.h).
+  DiskReserve& disk_reserve();
 
   /// The schema version the database is at (the latest this build knows, once open).
   StoreResult<int> schema_version();

@@ -17,6 +17,7 @@ enum class ErrorCode {
   kNotFound,            ///< no such job for this owner (other owners' jobs are not found either)
   kAlreadyExists,       ///< the request_id was used before with a different case
   kFailedPrecondition,  ///< the job's state does not allow the operation
+  kResourceExhausted,   ///< the data directory's disk is full
   kInternal,            ///< SQLite or the file system failed
 };
 
@@ -31,6 +32,8 @@ constexpr std::string_view error_code_name(ErrorCode c) {
       return "ALREADY_EXISTS";
     case ErrorCode::kFailedPrecondition:
       return "FAILED_PRECONDITION";
+    case ErrorCode::kResourceExhausted:
+      return "RESOURCE_EXHAUSTED";
     case ErrorCode::kInternal:
       return "INTERNAL";
   }

@@ -15,11 +15,13 @@ std::int64_t unix_ms_now() {
 
 }  // namespace
 
-EventWriter::EventWriter(JobStore& store, StreamHub& hub, std::string job_id, ErrorSink on_error)
+EventWriter::EventWriter(JobStore& store, StreamHub& hub, std::string job_id, ErrorSink on_error,
+                         DiskFullSink on_disk_full)
     : store_(store),
       hub_(hub),
       job_id_(std::move(job_id)),
       on_error_(std::move(on_error)),
+      on_disk_full_(std::move(on_disk_full)),
       thread_([this] { run(); }) {}
 
 EventWriter::~EventWriter() {
@@ -68,8 +70,10 @@ void EventWriter::run() {
     lock.unlock();
     for (const Pending& event : events) store_event(event);
     if (progress) {
-      if (StoreStatus s = store_.update_progress(job_id_, *progress); !s.ok())
+      if (StoreStatus s = store_.update_progress(job_id_, *progress); !s.ok()) {
         on_error_("progress not stored: " + s.error().to_string());
+        if (s.error().code == ErrorCode::kResourceExhausted && on_disk_full_) on_disk_full_();
+      }
     }
     lock.lock();
     busy_ = false;
@@ -81,6 +85,7 @@ void EventWriter::store_event(const Pending& event) {
   auto seq = store_.append_event(job_id_, event.kind, event.payload);
   if (!seq.ok()) {
     on_error_("an event was not stored: " + seq.error().to_string());
+    if (seq.error().code == ErrorCode::kResourceExhausted && on_disk_full_) on_disk_full_();
     return;
   }
   hub_.publish(JobEvent{job_id_, *seq, event.kind, event.payload, unix_ms_now()});

@@ -27,8 +27,11 @@ class EventWriter {
  public:
   /// Called on the writer thread with a description of a failed store write.
   using ErrorSink = std::function<void(const std::string&)>;
+  /// Called on the writer thread when a write failed because the disk is full.
+  using DiskFullSink = std::function<void()>;
 
-  EventWriter(JobStore& store, StreamHub& hub, std::string job_id, ErrorSink on_error);
+  EventWriter(JobStore& store, StreamHub& hub, std::string job_id, ErrorSink on_error,
+              DiskFullSink on_disk_full = {});
   /// Stores what is pending, then ends the thread.
   ~EventWriter();
   EventWriter(const EventWriter&) = delete;
@@ -53,6 +56,7 @@ class EventWriter {
   StreamHub& hub_;
   const std::string job_id_;
   ErrorSink on_error_;
+  DiskFullSink on_disk_full_;
 
   std::mutex mutex_;
   std::condition_variable work_;  ///< something was queued, or stop

@@ -1,5 +1,7 @@
 #include "server/worker/job_events.h"
 
+#include "server/events/stream_columns.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -55,31 +57,8 @@ v1::JobEvent frame_event(const stats::FrameStats& frame, const v1::JobProgress& 
   v1::JobEvent event;
   stamp_now(event);
   v1::StatsFrame* f = event.mutable_stats_frame();
-  f->set_time_s(frame.time);
-  f->set_step(frame.step);
   f->set_phase(frame.phase == 0 ? v1::RUN_PHASE_SETTLING : v1::RUN_PHASE_MAIN);
-  f->set_agglomerate_count(frame.agglomerate_count);
-  f->set_particles_in_agglomerates(frame.particles_in_agglomerates);
-  f->set_largest_agglomerate(frame.largest_agglomerate);
-  f->set_mean_particle_temperature_k(frame.mean_particle_temperature);
-  f->set_max_particle_temperature_k(frame.max_particle_temperature);
-  f->set_contacts(frame.contacts);
-  f->set_wall_contacts(frame.wall_contacts);
-  f->set_kinetic_energy_j(frame.kinetic_energy);
-  f->set_elutriated_spheres(frame.elutriated_spheres);
-  f->set_elutriated_mass_kg(frame.elutriated_mass);
-  if (frame.bridges) f->set_bridges(*frame.bridges);
-  if (frame.defluidization) f->set_defluidization_index(frame.defluidization->index);
-  if (frame.gas_outlet_temperature) f->set_gas_outlet_temperature_k(*frame.gas_outlet_temperature);
-  if (frame.bed) {
-    // ΔP is NaN while the gas is still off (settling): then it is left unset.
-    if (std::isfinite(frame.bed->pressure_drop)) {
-      f->set_pressure_drop_pa(frame.bed->pressure_drop);
-      f->set_pressure_drop_ratio(frame.bed->pressure_drop_ratio);
-    }
-    f->set_bed_height_m(frame.bed->bed_height);
-    f->set_bubble_fraction(frame.bed->bubble_fraction);
-  }
+  set_stream_columns(frame, *f);
   copy_histogram(frame.agglomerate_size, f->mutable_agglomerate_size());
   if (!frame.agglomerate_mass.edges.empty())
     copy_histogram(frame.agglomerate_mass, f->mutable_agglomerate_mass());

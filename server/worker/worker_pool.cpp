@@ -1,6 +1,7 @@
 #include "server/worker/worker_pool.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <ctime>
 #include <exception>
@@ -81,10 +82,20 @@ bool write_file(const fs::path& file, const std::string& text) {
 class JobChannel {
  public:
   JobChannel(JobStore& store, StreamHub& hub, std::string id, const fs::path& log_file)
-      : writer_(store, hub, std::move(id),
-                [this](const std::string& what) { note(v1::LOG_LEVEL_ERROR, what); }) {
+      : writer_(
+            store, hub, std::move(id),
+            [this](const std::string& what) { note(v1::LOG_LEVEL_ERROR, what); },
+            [this] { disk_full(); }) {
     if (!log_file.empty()) log_.open(log_file, std::ios::app);
   }
+
+  /// What to do, once, when the store finds the disk full (stop the run): set before it runs.
+  void on_disk_full(std::function<void()> stop) {
+    std::lock_guard lock(log_mutex_);
+    stop_for_disk_ = std::move(stop);
+  }
+  /// Whether the store found the disk full while the job ran.
+  bool found_disk_full() const { return disk_full_.load(); }
 
   void emit(std::string_view kind, const v1::JobEvent& event) {
     std::string payload;
@@ -131,6 +142,20 @@ class JobChannel {
   }
 
  private:
+  // A job whose frames and progress cannot be stored is stopped, and then fails naming the
+  // disk (the store keeps its reserve for that transition).
+  void disk_full() {
+    if (disk_full_.exchange(true)) return;
+    std::function<void()> stop;
+    {
+      std::lock_guard lock(log_mutex_);
+      stop = stop_for_disk_;
+    }
+    if (stop) stop();
+  }
+
+  std::atomic<bool> disk_full_{false};
+  std::function<void()> stop_for_disk_;
   std::mutex log_mutex_;
   std::ofstream log_;
   EventWriter writer_;  ///< last: its thread may call note() until it is joined
@@ -423,6 +448,10 @@ void WorkerPool::run_job(const JobRecord& job) {
   // A cancel that came between the claim and the registration found no token to stop.
   if (auto now = store_.get(job.owner, id); now.ok() && now->cancel_requested)
     cancels_.request_stop(id);
+  channel.on_disk_full([this, id] {
+    std::lock_guard lock(mutex_);
+    cancels_.request_stop(id);
+  });
 
   const EarlierRuns earlier = resumed ? scan_events(store_, id) : EarlierRuns{};
   JobObserver observer(channel, earlier);
@@ -445,12 +474,19 @@ void WorkerPool::run_job(const JobRecord& job) {
     active_.erase(id);
   }
 
+  const std::string disk = "the disk of the data directory " + store_.data_dir().string() +
+                           " is full: the job's results could not be stored";
   if (!summary.ok()) {
-    finish(JobState::kFailed, summary.error().to_string());
+    finish(JobState::kFailed,
+           (channel.found_disk_full() ? disk + "; " : std::string()) + summary.error().to_string());
     return;
   }
   const std::string where =
       "t = " + number(summary->time) + " s after " + std::to_string(summary->steps) + " steps";
+  if (channel.found_disk_full() && summary->status != sim::RunStatus::kCompleted) {
+    finish(JobState::kFailed, disk + " (stopped at " + where + ")");
+    return;
+  }
   if (summary->status == sim::RunStatus::kCompleted) {
     if (summary->wall_seconds > 0.0 && summary->particle_steps > 0)
       record_throughput(static_cast<double>(summary->particle_steps) / summary->wall_seconds);

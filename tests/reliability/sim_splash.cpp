@@ -88,7 +88,8 @@ TEST(Splash, SpheresLeaveThroughTheTopAndAreAccountedFor) {
   all.insert(ids.begin(), ids.end());
   EXPECT_EQ(in_bed.size() + ids.size(), static_cast<std::size_t>(kSpheres));
   EXPECT_EQ(all.size(), static_cast<std::size_t>(kSpheres));
-  const double volume = kSpheres / 2 * 4.0 / 3.0 * M_PI * (std::pow(0.2e-3, 3) + std::pow(0.5e-3, 3));
+  const double volume =
+      kSpheres / 2 * 4.0 / 3.0 * M_PI * (std::pow(0.2e-3, 3) + std::pow(0.5e-3, 3));
   const double mass = 920.0 * volume;
   EXPECT_NEAR(sum(read<double>(checkpoint, "/particles/mass")) + sum(mass_out), mass, 1e-9 * mass);
 
@@ -133,7 +134,8 @@ TEST(Splash, RestartAcrossTheExitEqualsTheUninterruptedRun) {
   EXPECT_EQ(read<double>(split / "results.h5", "/elutriation/time"),
             read<double>(whole / "results.h5", "/elutriation/time"));
   for (const char* field : {"/particles/position", "/particles/velocity"})
-    EXPECT_EQ(read<Vec3>(split / "checkpoint.h5", field), read<Vec3>(whole / "checkpoint.h5", field))
+    EXPECT_EQ(read<Vec3>(split / "checkpoint.h5", field),
+              read<Vec3>(whole / "checkpoint.h5", field))
         << field;
   EXPECT_EQ(read<double>(split / "checkpoint.h5", "/gas/pressure"),
             read<double>(whole / "checkpoint.h5", "/gas/pressure"));

@@ -17,13 +17,14 @@ def free_port() -> int:
 
 class ServerProcess:
     """A running hotbed-server started with `args` beyond --listen and --data; `client` talks
-    to it, with `token` when given."""
+    to it, with `token` when given; its log goes to the file `log` when given."""
 
-    def __init__(self, binary, data_dir, *args, token=None, timeout_s=30.0):
+    def __init__(self, binary, data_dir, *args, token=None, log=None, timeout_s=30.0):
         self.address = f"127.0.0.1:{free_port()}"
+        self.log = open(log, "wb") if log else subprocess.DEVNULL
         self.proc = subprocess.Popen(
             [binary, "--listen", self.address, "--data", data_dir, *args],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            stdout=self.log, stderr=subprocess.STDOUT)
         self.client = Client(self.address, token=token)
         deadline = time.time() + timeout_s
         while True:
@@ -46,3 +47,5 @@ class ServerProcess:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait()
+        if self.log is not subprocess.DEVNULL:
+            self.log.close()

@@ -14,11 +14,13 @@ TEST(Utf8, WellFormedTextPasses) {
 }
 
 TEST(Utf8, TheFirstBadByteIsNamed) {
-  EXPECT_EQ(first_invalid_utf8("ab\xff" "cd"), 2u);      // never a UTF-8 byte
-  EXPECT_EQ(first_invalid_utf8("a\xc3"), 1u);            // truncated two-byte form
-  EXPECT_EQ(first_invalid_utf8("a\xc3(b"), 1u);          // bad continuation
-  EXPECT_EQ(first_invalid_utf8("\xc0\xaf"), 0u);         // overlong "/"
-  EXPECT_EQ(first_invalid_utf8("ok \xed\xa0\x80"), 3u);  // a surrogate, U+D800
-  EXPECT_EQ(first_invalid_utf8("\xf4\x90\x80\x80"), 0u); // above U+10FFFF
-  EXPECT_EQ(first_invalid_utf8("°\x80"), 2u);            // a lone continuation byte
+  EXPECT_EQ(first_invalid_utf8("ab\xff"
+                               "cd"),
+            2u);                                          // never a UTF-8 byte
+  EXPECT_EQ(first_invalid_utf8("a\xc3"), 1u);             // truncated two-byte form
+  EXPECT_EQ(first_invalid_utf8("a\xc3(b"), 1u);           // bad continuation
+  EXPECT_EQ(first_invalid_utf8("\xc0\xaf"), 0u);          // overlong "/"
+  EXPECT_EQ(first_invalid_utf8("ok \xed\xa0\x80"), 3u);   // a surrogate, U+D800
+  EXPECT_EQ(first_invalid_utf8("\xf4\x90\x80\x80"), 0u);  // above U+10FFFF
+  EXPECT_EQ(first_invalid_utf8("°\x80"), 2u);             // a lone continuation byte
 }

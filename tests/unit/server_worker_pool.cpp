@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "hdf5_read.h"
+#include "hotbed/stats/frame_columns.h"
 #include "hotbed/core/vec3.h"
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/v1/service.pb.h"
@@ -364,6 +365,39 @@ TEST_F(WorkerPoolTest, StreamedFramesCarryTheDistributionsAndProfilesOfTheResult
   }
   // The hot gas enters the bottom row at the inlet temperature.
   EXPECT_NEAR(frames.back().profiles().gas_temperature_k(0), 403.15, 1.0);
+
+  // Every scalar column of /timeseries/ reaches the stream with the file's values, frame by
+  // frame (sintered_pairs and merge_energy_loss once did not).
+  auto file = io::Hdf5File::open(results);
+  ASSERT_TRUE(file.ok());
+  const auto names = file->children("/timeseries");
+  ASSERT_TRUE(names.ok());
+  for (const stats::FrameColumn& column : stats::frame_columns()) {
+    if (column.stream_field.empty()) continue;
+    SCOPED_TRACE(std::string(column.name));
+    ASSERT_NE(std::find(names->begin(), names->end(), column.name), names->end())
+        << "the hot bed has every column";
+    const auto* field = v1::StatsFrame::descriptor()->FindFieldByName(std::string(column.stream_field));
+    ASSERT_TRUE(field);
+    const auto* reflection = frames[0].GetReflection();
+    const std::string dataset = "/timeseries/" + std::string(column.name);
+    for (std::size_t k = 0; k < frames.size(); ++k) {
+      const bool has = !field->has_presence() || reflection->HasField(frames[k], field);
+      if (column.integer) {
+        const auto values = read<std::int64_t>(results, dataset);
+        ASSERT_TRUE(has) << "frame " << k;
+        EXPECT_EQ(reflection->GetInt64(frames[k], field), values[k]) << "frame " << k;
+      } else {
+        const auto values = read<double>(results, dataset);
+        if (std::isnan(values[k])) {
+          EXPECT_FALSE(has) << "frame " << k << ": no value yet is left unset";
+        } else {
+          ASSERT_TRUE(has) << "frame " << k;
+          EXPECT_EQ(reflection->GetDouble(frames[k], field), values[k]) << "frame " << k;
+        }
+      }
+    }
+  }
 }
 
 TEST_F(WorkerPoolTest, SeveralJobsRunSideBySide) {

@@ -65,8 +65,8 @@ TEST(Elutriation, FreeSpheresAndBodiesAboveTheOutletLeaveWhole) {
     EXPECT_EQ(e.id, static_cast<std::int32_t>(k + 1)) << "in id order";
     EXPECT_EQ(e.time, 1.25);
     EXPECT_EQ(e.temperature, 370.0 + static_cast<double>(k + 1));
-    EXPECT_DOUBLE_EQ(e.mass, (1000.0 + 100.0 * static_cast<double>(k + 1)) *
-                                 coupling::sphere_volume(kR));
+    EXPECT_DOUBLE_EQ(e.mass,
+                     (1000.0 + 100.0 * static_cast<double>(k + 1)) * coupling::sphere_volume(kR));
     mass_left += e.mass;
   }
   double mass_kept = 0.0;

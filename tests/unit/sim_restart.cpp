@@ -182,6 +182,35 @@ TEST(Restart, WithHeatBridgesAndAgglomeratesEqualsTheUninterruptedRun) {
             read<std::int64_t>(split / "results.h5", "/distributions/contact_time/counts"));
 }
 
+// A run stopped before its end (a signal, a server drain) has not ended: results.h5 keeps the
+// job state RUNNING, with the time it stopped; the restart that finishes it writes SUCCEEDED.
+TEST(Restart, AnInterruptedRunStaysRunningUntilItsRestartFinishes) {
+  struct StopAfterThreeFrames : sim::Observer {
+    std::stop_source source;
+    int frames = 0;
+    void on_frame(const stats::FrameStats&, const sim::Progress&) override {
+      if (++frames == 3) source.request_stop();
+    }
+  } observer;
+  const fs::path dir = fresh_dir("interrupted");
+  sim::RunOptions o;
+  o.output_dir = dir;
+  o.threads = 1;
+  o.case_json = "{}";
+  auto stopped = sim::run(small_case(0.008), o, observer, observer.source.get_token());
+  ASSERT_TRUE(stopped.ok()) << stopped.error().to_string();
+  EXPECT_EQ(stopped->status, sim::RunStatus::kStopped);
+  {
+    auto file = io::Hdf5File::open(dir / "results.h5");
+    ASSERT_TRUE(file.ok());
+    EXPECT_EQ(file->read_attribute<std::string>("/", "status").value(), "RUNNING");
+    EXPECT_EQ(file->read_attribute<double>("/", "interrupted_at_s").value(), stopped->time);
+  }
+  ASSERT_TRUE(run_case(small_case(0.008), dir, dir / "checkpoint.h5").ok());
+  auto finished = io::Hdf5File::open(dir / "results.h5");
+  EXPECT_EQ(finished->read_attribute<std::string>("/", "status").value(), "SUCCEEDED");
+}
+
 TEST(Restart, SameCaseAndSeedGiveIdenticalResults) {
   const fs::path a = fresh_dir("same_a"), b = fresh_dir("same_b");
   ASSERT_TRUE(run_case(small_case(0.002), a).ok());

@@ -15,8 +15,8 @@ namespace hotbed::casefile {
 inline constexpr std::uintmax_t kMaxEmbeddedParticleFileBytes = 3 << 20;
 
 /// Reads particles.file.path (a relative path from `base_dir`, the case file's folder) into
-/// particles.file.content, sets sha256 and keeps only the file's name as path. Errors name the field and the path: no such file, a
-/// file that is not UTF-8 text, or one larger than `max_bytes`.
+/// particles.file.content, sets sha256 and keeps only the file's name as path. Errors name the
+/// field and the path: no such file, a file that is not UTF-8 text, or one larger than `max_bytes`.
 Status embed_particle_file(v1::CaseSpec& spec, const std::filesystem::path& base_dir,
                            std::uintmax_t max_bytes = kMaxEmbeddedParticleFileBytes);
 

@@ -15,12 +15,12 @@ using google::protobuf::Message;
 using google::protobuf::TextFormat;
 
 bool may_change(const std::string& path) {
-  return std::any_of(std::begin(kRestartMayChange), std::end(kRestartMayChange),
-                     [&](std::string_view allowed) {
-                       return path == allowed || (path.size() > allowed.size() &&
-                                                  path.compare(0, allowed.size(), allowed) == 0 &&
-                                                  path[allowed.size()] == '.');
-                     });
+  return std::any_of(
+      std::begin(kRestartMayChange), std::end(kRestartMayChange), [&](std::string_view allowed) {
+        return path == allowed ||
+               (path.size() > allowed.size() && path.compare(0, allowed.size(), allowed) == 0 &&
+                path[allowed.size()] == '.');
+      });
 }
 
 std::string value_text(const Message& m, const FieldDescriptor* f, int index) {

@@ -3,9 +3,9 @@
 // not even see the request. The check names each field at fault (its path in the case, e.g.
 // "name" or "particles.file.content") and the byte where the text breaks.
 
-#include <vector>
-
 #include <google/protobuf/message.h>
+
+#include <vector>
 
 #include "hotbed/core/error.h"
 

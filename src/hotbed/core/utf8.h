@@ -16,7 +16,7 @@ inline std::optional<std::size_t> first_invalid_utf8(std::string_view s) {
   std::size_t i = 0;
   while (i < s.size()) {
     const auto b = static_cast<unsigned char>(s[i]);
-    std::size_t n = 0;  // continuation bytes
+    std::size_t n = 0;                   // continuation bytes
     unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the first continuation byte
     if (b < 0x80) {
       ++i;

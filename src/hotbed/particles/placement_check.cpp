@@ -32,8 +32,8 @@ std::string single_sphere_problem(const ParticleStore& s, std::size_t i,
   const std::array<double, 3> extent{g.width, g.thickness, g.height};
   const std::array<const char*, 3> axis{"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
-    const bool outside = a == 2 ? !(x[a] >= 0.0 && x[a] < extent[a])
-                                : !(x[a] >= 0.0 && x[a] <= extent[a]);
+    const bool outside =
+        a == 2 ? !(x[a] >= 0.0 && x[a] < extent[a]) : !(x[a] >= 0.0 && x[a] <= extent[a]);
     if (outside)
       return std::string("centre ") + axis[a] + " = " + metres(x[a]) + " is outside the bed (" +
              axis[a] + " from 0 to " + metres(extent[a]) + (a == 2 ? ", below the outlet)" : ")");
@@ -46,11 +46,12 @@ std::string single_sphere_problem(const ParticleStore& s, std::size_t i,
     double distance;
     const char* wall;
   };
-  const std::array<Plane, 5> planes{Plane{g.walls.x_low, x.x(), "side wall x = 0"},
-                                    Plane{g.walls.x_high, g.width - x.x(), "side wall x = width"},
-                                    Plane{g.walls.y_low, x.y(), "front plate y = 0"},
-                                    Plane{g.walls.y_high, g.thickness - x.y(), "back plate y = thickness"},
-                                    Plane{g.walls.bottom, x.z(), "distributor z = 0"}};
+  const std::array<Plane, 5> planes{
+      Plane{g.walls.x_low, x.x(), "side wall x = 0"},
+      Plane{g.walls.x_high, g.width - x.x(), "side wall x = width"},
+      Plane{g.walls.y_low, x.y(), "front plate y = 0"},
+      Plane{g.walls.y_high, g.thickness - x.y(), "back plate y = thickness"},
+      Plane{g.walls.bottom, x.z(), "distributor z = 0"}};
   for (const Plane& p : planes)
     if (p.on && r - p.distance > tol)
       return "overlaps the " + std::string(p.wall) + " by " + metres(r - p.distance) +
@@ -63,7 +64,8 @@ std::string single_sphere_problem(const ParticleStore& s, std::size_t i,
 Status check_placement(const ParticleStore& s, const params::GeometryParams& g,
                        const SphereNamer& name) {
   const std::size_t n = s.size();
-  if (n == 0) return Error{"particles: the list holds no sphere", {{"particles", "holds no sphere"}}};
+  if (n == 0)
+    return Error{"particles: the list holds no sphere", {{"particles", "holds no sphere"}}};
   double d_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     if (const std::string problem = single_sphere_problem(s, i, g); !problem.empty())

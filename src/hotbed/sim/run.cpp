@@ -17,6 +17,7 @@
 #include "hotbed/sim/dem_stepper.h"
 #include "hotbed/sim/elutriation.h"
 #include "hotbed/sim/gas_coupling.h"
+#include "hotbed/stats/frame_columns.h"
 #include "hotbed/stats/log_histogram.h"
 #include "hotbed/stats/temperature_profiles.h"
 
@@ -61,37 +62,17 @@ struct Schedule {
   static bool due(std::int64_t step, std::int64_t every) { return every > 0 && step % every == 0; }
 };
 
-io::TimeseriesRow dem_columns(const stats::FrameStats& f, double merge_energy_loss) {
+// The frame's scalar columns as one row of /timeseries/ (stats/frame_columns.h).
+io::TimeseriesRow timeseries_row(const stats::FrameStats& f) {
   io::TimeseriesRow row;
-  row.add("time", f.time)
-      .add("step", f.step)
-      .add("phase", f.phase)
-      .add("contacts", f.contacts)
-      .add("wall_contacts", f.wall_contacts)
-      .add("kinetic_energy", f.kinetic_energy)
-      .add("agglomerate_count", f.agglomerate_count)
-      .add("particles_in_agglomerates", f.particles_in_agglomerates)
-      .add("largest_agglomerate", f.largest_agglomerate)
-      .add("mean_particle_temperature", f.mean_particle_temperature)
-      .add("max_particle_temperature", f.max_particle_temperature)
-      .add("merge_energy_loss", merge_energy_loss)
-      .add("elutriated_spheres", f.elutriated_spheres)
-      .add("elutriated_mass", f.elutriated_mass);
-  return row;
-}
-
-io::TimeseriesRow timeseries_row(const stats::FrameStats& f, double merge_energy_loss) {
-  io::TimeseriesRow row = dem_columns(f, merge_energy_loss);
-  if (f.bridges) row.add("bridges", *f.bridges).add("sintered_pairs", f.sintered_pairs);
-  if (f.gas_outlet_temperature) row.add("gas_outlet_temperature", *f.gas_outlet_temperature);
-  if (f.bed)
-    row.add("defluidization_index",
-            f.defluidization ? f.defluidization->index : std::numeric_limits<double>::quiet_NaN());
-  if (f.bed)
-    row.add("pressure_drop", f.bed->pressure_drop)
-        .add("pressure_drop_ratio", f.bed->pressure_drop_ratio)
-        .add("bed_height", f.bed->bed_height)
-        .add("bubble_fraction", f.bed->bubble_fraction);
+  for (const stats::FrameColumn& column : stats::frame_columns()) {
+    const auto value = column.get(f);
+    if (!value) continue;
+    if (std::holds_alternative<std::int64_t>(*value))
+      row.add(std::string(column.name), std::get<std::int64_t>(*value));
+    else
+      row.add(std::string(column.name), std::get<double>(*value));
+  }
   return row;
 }
 
@@ -300,6 +281,7 @@ Status Runner::emit_frame() {
   f.step = state_.step;
   f.phase = phase();
   f.bed = bed_stats();
+  f.merge_energy_loss = state_.merge_energy_loss;
   f.elutriated_spheres = static_cast<std::int64_t>(state_.elutriated.size());
   f.elutriated_mass = elutriated_mass(state_);
   if (gas_) f.gas_outlet_temperature = stats::gas_outlet_temperature(state_.gas);
@@ -366,8 +348,7 @@ void Runner::add_profiles(stats::FrameStats& f) const {
 }
 
 Status Runner::write_frame(const stats::FrameStats& f) {
-  if (Status s = results_->append_timeseries(timeseries_row(f, state_.merge_energy_loss)); !s.ok())
-    return s;
+  if (Status s = results_->append_timeseries(timeseries_row(f)); !s.ok()) return s;
   if (!state_.elutriated.empty())
     if (Status s = results_->write_elutriated(state_.elutriated); !s.ok()) return s;
   if (f.profiles) {
@@ -476,8 +457,11 @@ Status Runner::finish(RunStatus status) {
   summary.wall_seconds = timer_.seconds();
   summary.particle_steps =
       (state_.step - start_step_) * static_cast<std::int64_t>(state_.particles.size());
-  summary.status = status == RunStatus::kCompleted ? "SUCCEEDED" : "STOPPED";
+  // A run stopped before its end has not ended: it stays RUNNING (a job state, as the file's
+  // status always is) until a restart from its checkpoint finishes it; the time says where.
+  summary.status = status == RunStatus::kCompleted ? "SUCCEEDED" : "RUNNING";
   if (gas_ && gas_->has_energy()) summary.attributes = energy_accounting();
+  if (status != RunStatus::kCompleted) summary.attributes.emplace_back("interrupted_at_s", state_.time);
   return results_->finish(summary);
 }
 

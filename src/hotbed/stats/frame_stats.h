@@ -9,7 +9,8 @@
 //
 // The run adds what it alone knows: the gas and bed statistics, the log-binned distributions of
 // PHYSICS.md §7 and the vertical profiles, exactly as it writes them to results.h5, so that the
-// stream carries the same frame as the file.
+// stream carries the same frame as the file. frame_columns.h lists the scalar ones once for
+// results.h5, the stream and the CLI.
 
 #include <cstdint>
 #include <optional>
@@ -56,6 +57,8 @@ struct FrameStats {
   /// With solid bridges: touching contacts with a bridge, and pairs sintered so far.
   std::optional<std::int64_t> bridges;
   std::int64_t sintered_pairs = 0;
+  /// Kinetic energy lost in merges so far [J].
+  double merge_energy_loss = 0.0;
   /// Spheres that have left through the open top so far, and their mass [kg].
   std::int64_t elutriated_spheres = 0;
   double elutriated_mass = 0.0;
