@@ -35,11 +35,13 @@ std::string columns_json(const stats::FrameStats& f) {
     const auto value = column.get(f);
     if (!value) continue;
     if (std::holds_alternative<std::int64_t>(*value)) {
-      std::snprintf(text, sizeof text, ",\"%.*s\":%lld", static_cast<int>(column.stream_field.size()),
-                    column.stream_field.data(), static_cast<long long>(std::get<std::int64_t>(*value)));
+      std::snprintf(text, sizeof text, ",\"%.*s\":%lld",
+                    static_cast<int>(column.stream_field.size()), column.stream_field.data(),
+                    static_cast<long long>(std::get<std::int64_t>(*value)));
     } else if (std::isfinite(std::get<double>(*value))) {
-      std::snprintf(text, sizeof text, ",\"%.*s\":%.9g", static_cast<int>(column.stream_field.size()),
-                    column.stream_field.data(), std::get<double>(*value));
+      std::snprintf(text, sizeof text, ",\"%.*s\":%.9g",
+                    static_cast<int>(column.stream_field.size()), column.stream_field.data(),
+                    std::get<double>(*value));
     } else {
       continue;
     }

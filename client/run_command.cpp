@@ -166,9 +166,9 @@ int run_case(const RunArgs& args) {
         "\"wall_seconds\":%.3f,\"gas_seconds\":%.3f,\"coupling_seconds\":%.3f,"
         "\"heat_seconds\":%.3f,\"output_seconds\":%.3f,"
         "\"particle_steps_per_s\":%.4g,\"output\":%s}\n",
-        completed ? "SUCCEEDED" : "INTERRUPTED", summary->time, static_cast<long long>(summary->steps),
-        summary->wall_seconds, summary->gas_seconds, summary->coupling_seconds,
-        summary->heat_seconds, summary->output_seconds, rate,
+        completed ? "SUCCEEDED" : "INTERRUPTED", summary->time,
+        static_cast<long long>(summary->steps), summary->wall_seconds, summary->gas_seconds,
+        summary->coupling_seconds, summary->heat_seconds, summary->output_seconds, rate,
         hotbed::json_quote(args.output_dir).c_str());
   } else {
     std::printf("%s at t = %.4f s after %lld steps, %.1f s wall (%.3g particle-steps/s)\n",

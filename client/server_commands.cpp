@@ -23,9 +23,9 @@
 #include "hotbed/case/to_params.h"
 #include "hotbed/case/utf8_fields.h"
 #include "hotbed/core/json_quote.h"
-#include "server/events/stream_columns.h"
 #include "hotbed/core/sha256.h"
 #include "progress_printer.h"
+#include "server/events/stream_columns.h"
 #include "server_connection.h"
 
 namespace hotbed::cli {

@@ -85,47 +85,37 @@ set_tests_properties(physics.settling_bed_height PROPERTIES RUN_SERIAL TRUE)
 # Likewise the fluidized reference bed (about two minutes on two threads).
 set_tests_properties(physics.fluidized_bed_pressure_drop PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
 
-# The Python client package against a real server: the stubs come from the build tree
-# (hotbed_python_stubs, part of ALL), the package from the source tree.
-if(TARGET hotbed_python_stubs)
-  add_test(NAME service.python_client
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/test_python_client.py
-                   $<TARGET_FILE:hotbed-server> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(service.python_client PROPERTIES
-    LABELS service TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${HOTBED_PYTHON_DIR}")
-  # Settle once, then fan out: sweep combinations from one settled bed against local runs.
-  add_test(NAME service.settle_once_sweep
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/service/test_settle_once_sweep.py
-                   $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(service.settle_once_sweep PROPERTIES
-    LABELS service TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${HOTBED_PYTHON_DIR}")
-endif()
+# A Python test against the real binaries: its name, label, timeout, then the script and its
+# arguments; the client package (source tree), tests/support and the generated stubs (build
+# tree, hotbed_python_stubs, part of ALL) on PYTHONPATH.
+function(hotbed_python_test name label timeout)
+  add_test(NAME ${name} COMMAND /usr/bin/python3 ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${CMAKE_CURRENT_SOURCE_DIR}/support:${HOTBED_PYTHON_DIR}")
+endfunction()
 
-# The reliability suite beyond the C++ tests (tests/reliability/): particle-file cases through a
-# real server, from the CLI and the Python client.
 if(TARGET hotbed_python_stubs)
-  add_test(NAME reliability.particle_file_jobs
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_particle_file_jobs.py
-                   $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed>)
-  set_tests_properties(reliability.particle_file_jobs PROPERTIES
-    LABELS reliability TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${CMAKE_CURRENT_SOURCE_DIR}/support:${HOTBED_PYTHON_DIR}")
-  # The data directory on a full disk (a tmpfs mounted by the test, as root).
-  add_test(NAME reliability.full_disk
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_full_disk.py
-                   $<TARGET_FILE:hotbed-server>)
-  set_tests_properties(reliability.full_disk PROPERTIES
-    LABELS reliability TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${CMAKE_CURRENT_SOURCE_DIR}/support:${HOTBED_PYTHON_DIR}")
-  # Hundreds of malformed cases through validate, submit and a local run (about 30 s).
-  add_test(NAME reliability.malformed_cases
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_malformed_cases.py
-                   $<TARGET_FILE:hotbed-server> $<TARGET_FILE:hotbed>)
-  set_tests_properties(reliability.malformed_cases PROPERTIES
-    LABELS reliability TIMEOUT 600
-    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python:${CMAKE_CURRENT_SOURCE_DIR}/support:${HOTBED_PYTHON_DIR}")
+  set(server $<TARGET_FILE:hotbed-server>)
+  set(cli $<TARGET_FILE:hotbed>)
+  # The Python client package against a real server.
+  hotbed_python_test(service.python_client service 300
+                     ${CMAKE_CURRENT_SOURCE_DIR}/service/test_python_client.py ${server}
+                     ${PROJECT_SOURCE_DIR})
+  # Settle once, then fan out: sweep combinations from one settled bed against local runs.
+  hotbed_python_test(service.settle_once_sweep service 600
+                     ${CMAKE_CURRENT_SOURCE_DIR}/service/test_settle_once_sweep.py ${server} ${cli}
+                     ${PROJECT_SOURCE_DIR})
+  # The reliability suite beyond the C++ tests (tests/reliability/): particle-file cases through
+  # a real server from the CLI and the Python client; the data directory on a full disk (a
+  # tmpfs mounted by the test, as root); hundreds of malformed cases through validate, submit
+  # and a local run (about 30 s).
+  hotbed_python_test(reliability.particle_file_jobs reliability 300
+                     ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_particle_file_jobs.py ${server}
+                     ${cli})
+  hotbed_python_test(reliability.full_disk reliability 600
+                     ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_full_disk.py ${server})
+  hotbed_python_test(reliability.malformed_cases reliability 600
+                     ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_malformed_cases.py ${server} ${cli})
 endif()
 
 # The study's report (python3 -m hotbed.report) on small results files written here.

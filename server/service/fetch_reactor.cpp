@@ -49,7 +49,7 @@ grpc::ServerWriteReactor<v1::ArtifactChunk>* FetchReactor::start(ServiceContext&
   auto* reactor =
       new FetchReactor(ctx, std::move(owner), std::move(job_id), std::move(file), offset);
   // The reactor lives until OnDone, which comes only after Finish(): the posted task is safe.
-  ctx.runner.post([reactor] { reactor->begin(); });
+  ctx.io.post([reactor] { reactor->begin(); });
   return reactor;
 }
 
@@ -113,7 +113,7 @@ void FetchReactor::OnWriteDone(bool ok) {
     Finish(grpc::Status::CANCELLED);
     return;
   }
-  next();
+  ctx_.io.post([this] { next(); });  // the next chunk is read off gRPC's thread
 }
 
 void FetchReactor::OnDone() {

@@ -48,6 +48,9 @@ struct ServiceOptions {
 class WatchReactor;
 
 /// The shared state; lives as long as the service and outlives every reactor's calls.
+/// Threads of ServiceContext::io: two, so that one long hash does not hold up every submit.
+inline constexpr int kIoThreads = 2;
+
 struct ServiceContext {
   ServiceContext(JobStore& s, StreamHub& h, CancelRegistry* c, ServiceOptions o)
       : store(s), hub(h), cancels(c), options(std::move(o)) {}
@@ -56,7 +59,10 @@ struct ServiceContext {
   StreamHub& hub;
   CancelRegistry* cancels;  ///< may be null (no workers in this process)
   ServiceOptions options;
-  TaskRunner runner;
+  TaskRunner runner;  ///< watch streams' wake-ups and heartbeats: never waits on a disk
+  /// The calls' slow work off gRPC's threads and off `runner`: unary calls (SQLite commits,
+  /// files, building a case's spheres) and artifacts (hashing, reading chunks).
+  TaskRunner io{kIoThreads};
   std::atomic<bool> shutting_down{false};
 
   /// Takes one stream slot for `identity`; false when a quota is used up.

@@ -117,7 +117,20 @@ SimulationService::SimulationService(JobStore& store, StreamHub& hub, CancelRegi
   if (ctx_.options.case_base_dir.empty()) ctx_.options.case_base_dir = store.data_dir() / "cases";
 }
 
-SimulationService::~SimulationService() { ctx_.runner.stop(); }
+SimulationService::~SimulationService() {
+  ctx_.io.stop();
+  ctx_.runner.stop();
+}
+
+grpc::ServerUnaryReactor* SimulationService::finish_on_io(grpc::CallbackServerContext* context,
+                                                          const grpc::Status& who,
+                                                          std::function<grpc::Status()> work) {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  if (!who.ok()) return finish_unary(reactor, who);
+  // The reactor and the request and response it answers live until Finish().
+  ctx_.io.post([reactor, work = std::move(work)] { finish_unary(reactor, work()); });
+  return reactor;
+}
 
 void SimulationService::begin_shutdown() {
   ctx_.shutting_down.store(true);
@@ -156,9 +169,8 @@ grpc::ServerUnaryReactor* SimulationService::SubmitJob(grpc::CallbackServerConte
                                                        const v1::SubmitJobRequest* request,
                                                        v1::Job* response) {
   std::string owner;
-  grpc::Status status = identify_writer(context, owner, "submit");
-  if (status.ok()) status = submit(owner, *request, *response);
-  return finish_unary(context->DefaultReactor(), status);
+  const grpc::Status who = identify_writer(context, owner, "submit");
+  return finish_on_io(context, who, [=, this] { return submit(owner, *request, *response); });
 }
 
 grpc::Status SimulationService::submit(const std::string& owner,
@@ -400,10 +412,10 @@ grpc::ServerUnaryReactor* SimulationService::CancelJob(grpc::CallbackServerConte
                                                        const v1::CancelJobRequest* request,
                                                        v1::Job* response) {
   std::string owner;
-  grpc::Status status = identify_writer(context, owner, "cancel");
-  if (status.ok()) status = check_job_id(request->job_id());
-  if (status.ok()) status = cancel(owner, request->job_id(), *response);
-  return finish_unary(context->DefaultReactor(), status);
+  grpc::Status who = identify_writer(context, owner, "cancel");
+  if (who.ok()) who = check_job_id(request->job_id());
+  return finish_on_io(context, who,
+                      [=, this] { return cancel(owner, request->job_id(), *response); });
 }
 
 grpc::Status SimulationService::cancel(const std::string& owner, const std::string& job_id,
@@ -435,10 +447,9 @@ grpc::ServerUnaryReactor* SimulationService::DeleteJob(grpc::CallbackServerConte
                                                        const v1::DeleteJobRequest* request,
                                                        v1::DeleteJobResponse*) {
   std::string owner;
-  grpc::Status status = identify_writer(context, owner, "delete");
-  if (status.ok()) status = check_job_id(request->job_id());
-  if (status.ok()) status = remove(owner, *request);
-  return finish_unary(context->DefaultReactor(), status);
+  grpc::Status who = identify_writer(context, owner, "delete");
+  if (who.ok()) who = check_job_id(request->job_id());
+  return finish_on_io(context, who, [=, this] { return remove(owner, *request); });
 }
 
 grpc::Status SimulationService::remove(const std::string& owner,
@@ -487,9 +498,8 @@ grpc::ServerUnaryReactor* SimulationService::ValidateCase(grpc::CallbackServerCo
                                                           const v1::ValidateCaseRequest* request,
                                                           v1::ValidateCaseResponse* response) {
   std::string owner;
-  grpc::Status status = identify(context, owner);
-  if (status.ok()) status = validate(owner, *request, *response);
-  return finish_unary(context->DefaultReactor(), status);
+  const grpc::Status who = identify(context, owner);
+  return finish_on_io(context, who, [=, this] { return validate(owner, *request, *response); });
 }
 
 grpc::Status SimulationService::validate(const std::string& owner,

@@ -7,6 +7,7 @@
 #include <grpcpp/grpcpp.h>
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -58,6 +59,11 @@ class SimulationService final : public v1::SimulationService::CallbackService {
  private:
   /// The caller's identity, or the UNAUTHENTICATED / UNAVAILABLE status to answer with.
   grpc::Status identify(grpc::CallbackServerContext* context, std::string& identity) const;
+  /// Answers a unary call with `work()` run on ServiceContext::io, off gRPC's threads (it
+  /// commits to SQLite, writes files or builds spheres); at once with `who` if that failed.
+  grpc::ServerUnaryReactor* finish_on_io(grpc::CallbackServerContext* context,
+                                         const grpc::Status& who,
+                                         std::function<grpc::Status()> work);
   /// identify(), and PERMISSION_DENIED for a read-only token, naming `action` ("submit").
   grpc::Status identify_writer(grpc::CallbackServerContext* context, std::string& identity,
                                std::string_view action) const;

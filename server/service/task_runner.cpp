@@ -2,7 +2,9 @@
 
 namespace hotbed::server {
 
-TaskRunner::TaskRunner() : thread_([this] { loop(); }) {}
+TaskRunner::TaskRunner(int threads) {
+  for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { loop(); });
+}
 
 TaskRunner::~TaskRunner() { stop(); }
 
@@ -18,11 +20,11 @@ void TaskRunner::post_at(Clock::time_point when, Task task) {
 void TaskRunner::stop() {
   {
     std::lock_guard lock(mutex_);
-    if (stopping_ && !thread_.joinable()) return;
     stopping_ = true;
   }
   wake_.notify_all();
-  if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) thread_.join();
+  for (std::thread& t : threads_)
+    if (t.joinable() && t.get_id() != std::this_thread::get_id()) t.join();
   std::multimap<std::pair<Clock::time_point, std::uint64_t>, Task> dropped;
   {
     std::lock_guard lock(mutex_);

@@ -1,7 +1,9 @@
 #pragma once
 // A small executor for the service's deferred work: wake-ups posted by StreamHub listeners
-// (which must return at once) and timers such as watch heartbeats. One thread runs the tasks in
-// order of their due time, so a posted task never runs on the thread that posted it.
+// (which must return at once) and timers such as watch heartbeats, or the slow work of the
+// calls (SQLite commits, hashing and reading artifacts). Its threads take the tasks in order
+// of their due time (with one thread, they run in that order), so a posted task never runs on
+// the thread that posted it.
 
 #include <chrono>
 #include <condition_variable>
@@ -11,6 +13,7 @@
 #include <mutex>
 #include <thread>
 #include <utility>
+#include <vector>
 
 namespace hotbed::server {
 
@@ -19,7 +22,7 @@ class TaskRunner {
   using Clock = std::chrono::steady_clock;
   using Task = std::function<void()>;
 
-  TaskRunner();
+  explicit TaskRunner(int threads = 1);
   /// Drops the tasks not yet run and joins the thread.
   ~TaskRunner();
   TaskRunner(const TaskRunner&) = delete;
@@ -45,7 +48,7 @@ class TaskRunner {
   std::multimap<std::pair<Clock::time_point, std::uint64_t>, Task> tasks_;
   std::uint64_t next_id_ = 0;
   bool stopping_ = false;
-  std::thread thread_;
+  std::vector<std::thread> threads_;
 };
 
 }  // namespace hotbed::server

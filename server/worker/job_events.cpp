@@ -1,11 +1,11 @@
 #include "server/worker/job_events.h"
 
-#include "server/events/stream_columns.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+
+#include "server/events/stream_columns.h"
 
 namespace hotbed::server {
 

@@ -56,13 +56,7 @@ struct LastFrame : sim::Observer {
 
 Result<sim::RunSummary> run_case(const params::CaseParams& p, const fs::path& dir,
                                  const fs::path& restart = {}) {
-  sim::Observer quiet;
-  sim::RunOptions o;
-  o.output_dir = dir;
-  o.threads = 2;
-  o.restart_from = restart;
-  o.case_json = "{}";
-  return sim::run(p, o, quiet);
+  return test_support::run_in_dir(p, dir, 2, restart);
 }
 
 double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }

@@ -9,6 +9,7 @@ usage: study_report.py HOTBED_CLI SOURCE_DIR OUT_DIR
 """
 import csv
 import os
+import shutil
 import subprocess
 import sys
 
@@ -41,6 +42,7 @@ def main():
             run("t130_frozen", *start, "gas.inlet_temperature_k=403.15",
                 "agglomerates.frozen_rotation=true")]
     figures = os.path.join(OUT, "figures")
+    shutil.rmtree(figures, ignore_errors=True)  # only this run's figures are counted
     env = dict(os.environ, PYTHONPATH=os.path.join(SOURCE, "client", "python"))
     done = subprocess.run([sys.executable, "-m", "hotbed.report", *runs, "-o", figures,
                            "--snapshot-times", "0.5,1.5", "--mass-time", "1.5", "--force-time",

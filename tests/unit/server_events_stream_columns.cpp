@@ -51,8 +51,8 @@ TEST(StreamColumns, EveryColumnNamesAStatsFrameFieldOfItsType) {
     const FieldDescriptor* field =
         v1::StatsFrame::descriptor()->FindFieldByName(std::string(column.stream_field));
     ASSERT_TRUE(field) << column.stream_field;
-    EXPECT_EQ(field->cpp_type(), column.integer ? FieldDescriptor::CPPTYPE_INT64
-                                                : FieldDescriptor::CPPTYPE_DOUBLE)
+    EXPECT_EQ(field->cpp_type(),
+              column.integer ? FieldDescriptor::CPPTYPE_INT64 : FieldDescriptor::CPPTYPE_DOUBLE)
         << column.stream_field;
   }
 }

@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "hdf5_read.h"
-#include "hotbed/stats/frame_columns.h"
 #include "hotbed/core/vec3.h"
 #include "hotbed/io/hdf5_file.h"
+#include "hotbed/stats/frame_columns.h"
 #include "hotbed/v1/service.pb.h"
 #include "server/worker/job_events.h"
 #include "server/worker/worker_pool.h"
@@ -377,7 +377,8 @@ TEST_F(WorkerPoolTest, StreamedFramesCarryTheDistributionsAndProfilesOfTheResult
     SCOPED_TRACE(std::string(column.name));
     ASSERT_NE(std::find(names->begin(), names->end(), column.name), names->end())
         << "the hot bed has every column";
-    const auto* field = v1::StatsFrame::descriptor()->FindFieldByName(std::string(column.stream_field));
+    const auto* field =
+        v1::StatsFrame::descriptor()->FindFieldByName(std::string(column.stream_field));
     ASSERT_TRUE(field);
     const auto* reflection = frames[0].GetReflection();
     const std::string dataset = "/timeseries/" + std::string(column.name);

@@ -11,14 +11,13 @@
 #include "hdf5_read.h"
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/sim/run.h"
+#include "run_in_fresh_dir.h"
 
 using namespace hotbed;
 using test_support::read;
 namespace fs = std::filesystem;
 
 namespace {
-
-class Quiet : public sim::Observer {};
 
 params::CaseParams small_case(double duration) {
   params::CaseParams p;
@@ -43,13 +42,7 @@ fs::path fresh_dir(const std::string& name) {
 
 Result<sim::RunSummary> run_case(const params::CaseParams& p, const fs::path& dir,
                                  const fs::path& restart = {}) {
-  Quiet quiet;
-  sim::RunOptions o;
-  o.output_dir = dir;
-  o.threads = 2;
-  o.restart_from = restart;
-  o.case_json = "{}";
-  return sim::run(p, o, quiet);
+  return test_support::run_in_dir(p, dir, 2, restart);
 }
 
 void expect_same_state(const fs::path& a, const fs::path& b) {

@@ -326,14 +326,7 @@ Status ResultsWriter::write_snapshot(int index, double time_s, const SnapshotDat
 
 Status ResultsWriter::write_elutriated(std::span<const particles::ElutriatedSphere> spheres) {
   if (Status s = check_open(); !s.ok()) return s;
-  std::vector<std::int32_t> id;
-  std::vector<double> time, mass, temperature;
-  for (const particles::ElutriatedSphere& e : spheres) {
-    id.push_back(e.id);
-    time.push_back(e.time);
-    mass.push_back(e.mass);
-    temperature.push_back(e.temperature);
-  }
+  const auto [id, material, time, mass, temperature] = particles::elutriated_columns(spheres);
   return in_order([&] { return file_.write("/elutriation/id", std::span<const std::int32_t>(id)); },
                   [&] { return file_.write("/elutriation/time", std::span<const double>(time)); },
                   [&] { return file_.write("/elutriation/mass", std::span<const double>(mass)); },

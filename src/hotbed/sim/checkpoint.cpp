@@ -113,15 +113,7 @@ Status read_gas(const Hdf5File& f, SimulationState& state) {
 
 // The spheres that left through the top, as columns under /elutriated/.
 Status write_elutriated(Hdf5File& f, const std::vector<particles::ElutriatedSphere>& spheres) {
-  std::vector<std::int32_t> id, material;
-  std::vector<double> time, mass, temperature;
-  for (const particles::ElutriatedSphere& e : spheres) {
-    id.push_back(e.id);
-    material.push_back(e.material);
-    time.push_back(e.time);
-    mass.push_back(e.mass);
-    temperature.push_back(e.temperature);
-  }
+  const auto [id, material, time, mass, temperature] = particles::elutriated_columns(spheres);
   for (const Status& s : {f.write("/elutriated/id", std::span<const std::int32_t>(id)),
                           f.write("/elutriated/material", std::span<const std::int32_t>(material)),
                           f.write("/elutriated/time", std::span<const double>(time)),

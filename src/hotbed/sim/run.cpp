@@ -461,7 +461,8 @@ Status Runner::finish(RunStatus status) {
   // status always is) until a restart from its checkpoint finishes it; the time says where.
   summary.status = status == RunStatus::kCompleted ? "SUCCEEDED" : "RUNNING";
   if (gas_ && gas_->has_energy()) summary.attributes = energy_accounting();
-  if (status != RunStatus::kCompleted) summary.attributes.emplace_back("interrupted_at_s", state_.time);
+  if (status != RunStatus::kCompleted)
+    summary.attributes.emplace_back("interrupted_at_s", state_.time);
   return results_->finish(summary);
 }
 
