@@ -107,13 +107,16 @@ if(TARGET hotbed_python_stubs)
                      ${PROJECT_SOURCE_DIR})
   # The reliability suite beyond the C++ tests (tests/reliability/): particle-file cases through
   # a real server from the CLI and the Python client; the data directory on a full disk (a
-  # tmpfs mounted by the test, as root); hundreds of malformed cases through validate, submit
-  # and a local run (about 30 s).
+  # tmpfs mounted by the test, as root); kill -9 of the server at four moments of one job;
+  # hundreds of malformed cases through validate, submit and a local run (about 30 s).
   hotbed_python_test(reliability.particle_file_jobs reliability 300
                      ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_particle_file_jobs.py ${server}
                      ${cli})
   hotbed_python_test(reliability.full_disk reliability 600
                      ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_full_disk.py ${server})
+  hotbed_python_test(reliability.kill_server reliability 900
+                     ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_kill_server.py ${server} ${cli}
+                     ${PROJECT_SOURCE_DIR})
   hotbed_python_test(reliability.malformed_cases reliability 600
                      ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_malformed_cases.py ${server} ${cli})
 endif()

@@ -25,8 +25,14 @@ class ServerProcess:
         self.proc = subprocess.Popen(
             [binary, "--listen", self.address, "--data", data_dir, *args],
             stdout=self.log, stderr=subprocess.STDOUT)
-        self.client = Client(self.address, token=token)
         deadline = time.time() + timeout_s
+        # Wait for the port first: a gRPC channel that finds it closed backs off for seconds.
+        while self.proc.poll() is None and time.time() < deadline:
+            with socket.socket() as probe:
+                if probe.connect_ex(("127.0.0.1", int(self.address.rsplit(":", 1)[1]))) == 0:
+                    break
+            time.sleep(0.02)
+        self.client = Client(self.address, token=token)
         while True:
             try:
                 self.info = self.client.server_info()
