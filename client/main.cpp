@@ -3,10 +3,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hotbed/io/hdf5_file.h"
 #include "run_command.h"
 #include "server_commands.h"
 
 int main(int argc, char** argv) {
+  hotbed::io::skip_hdf5_cleanup_at_exit();
   CLI::App app{"hotbed: CFD-DEM simulation of agglomeration in hot fluidized beds"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(HOTBED_VERSION));

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "hotbed/io/hdf5_file.h"
 #include "server/queue/cancel_registry.h"
 #include "server/service/auth.h"
 #include "server/service/simulation_service.h"
@@ -209,6 +210,7 @@ int serve(const Flags& flags) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  hotbed::io::skip_hdf5_cleanup_at_exit();
   // Block the shutdown signals before any thread starts, so that only sigwait() sees them.
   sigset_t signals;
   sigemptyset(&signals);

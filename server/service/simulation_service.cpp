@@ -193,14 +193,15 @@ grpc::Status SimulationService::submit(const std::string& owner,
   if (!errors.empty()) return invalid_argument("invalid SubmitJobRequest", errors);
 
   // A full disk takes no new job: the reserve kept for recording failures must be back first.
-  if (DiskReserve& reserve = ctx_.store.disk_reserve(); !reserve.restore()) {
+  if (DiskReserve& reserve = ctx_.store.disk_reserve(); !reserve.room_for_new_jobs()) {
     const auto free = reserve.free_bytes();
     const std::string message =
         "the disk of the data directory " + ctx_.store.data_dir().string() + " is full (" +
         (free ? std::to_string(*free) : std::string("unknown")) +
         " bytes free); the server "
         "takes new jobs again once " +
-        std::to_string(DiskReserve::kReserveBytes + DiskReserve::kFreeMargin) +
+        std::to_string(DiskReserve::kReserveBytes + DiskReserve::kFreeMargin +
+                       DiskReserve::kNewJobRoom) +
         " bytes are free (delete finished jobs, or free space on that disk)";
     spdlog::warn("event=submit_refused reason=disk_full data={} free_bytes={}",
                  ctx_.store.data_dir().string(), free ? *free : 0);

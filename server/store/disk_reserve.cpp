@@ -40,6 +40,12 @@ bool DiskReserve::restore() {
   return held_ || take();
 }
 
+bool DiskReserve::room_for_new_jobs() {
+  if (!restore()) return false;
+  const auto free = free_bytes();
+  return !free || *free >= kNewJobRoom;
+}
+
 bool DiskReserve::held() const {
   std::lock_guard lock(mutex_);
   return held_;

@@ -3,8 +3,9 @@
 // than hidden: DATA/disk.reserve holds kReserveBytes. When a write of the job store finds the
 // disk full (SQLITE_FULL), the store releases the reserve and tries once more, so the write
 // that says what went wrong (a job's FAILED state and its reason) gets to the database. New
-// jobs are refused (RESOURCE_EXHAUSTED) until the reserve can be taken back, which needs
-// kReserveBytes free beyond kFreeMargin; everything stored stays readable meanwhile.
+// jobs are refused (RESOURCE_EXHAUSTED) while the reserve is not held (taking it back needs
+// kReserveBytes free beyond kFreeMargin) or less than kNewJobRoom is free beside it (the engine
+// refuses to write into the last few MiB); everything stored stays readable meanwhile.
 
 #include <cstdint>
 #include <filesystem>
@@ -17,6 +18,7 @@ class DiskReserve {
  public:
   static constexpr std::uintmax_t kReserveBytes = 4u << 20;  ///< [bytes]
   static constexpr std::uintmax_t kFreeMargin = 1u << 20;    ///< [bytes]
+  static constexpr std::uintmax_t kNewJobRoom = 8u << 20;    ///< [bytes]
 
   /// The reserve file DIR/disk.reserve; takes it at once if the disk has room.
   explicit DiskReserve(std::filesystem::path data_dir);
@@ -30,6 +32,9 @@ class DiskReserve {
 
   /// Whether the reserve is held (the disk has not filled since, or has room again).
   bool held() const;
+
+  /// Whether a new job may be taken: the reserve held (restore()) and kNewJobRoom free.
+  bool room_for_new_jobs();
 
   /// Free bytes on the disk of the data directory (for a caller); nullopt if unknown.
   std::optional<std::uintmax_t> free_bytes() const;

@@ -1,5 +1,7 @@
 #include "server/worker/worker_pool.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -382,6 +384,13 @@ void WorkerPool::run_job(const JobRecord& job) {
   auto dir = store_.job_dir(id);
   JobChannel channel(store_, hub_, id, dir.ok() ? *dir / kLogName : fs::path{});
   const auto finish = [&](JobState to, const std::string& message) {
+    // A failure is the operator's business too: the server log names the job and the reason,
+    // and a full disk (the engine's "No space left on device", the store's "is full") says so.
+    if (to == JobState::kFailed) {
+      const bool disk = message.find("No space left on device") != std::string::npos ||
+                        message.find(" is full") != std::string::npos;
+      spdlog::error("event={} job={} error=\"{}\"", disk ? "disk_full" : "job_failed", id, message);
+    }
     // Every frame and progress update is stored while the job is still RUNNING.
     channel.flush();
     if (auto t = store_.transition(id, JobState::kRunning, to, message); !t.ok()) {

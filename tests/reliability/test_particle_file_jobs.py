@@ -132,6 +132,7 @@ class ParticleFileJobs(unittest.TestCase):
         run = self.cli("validate", self.case_file, "--set", "particles.file.path=spheres/far.csv")
         self.assertNotEqual(run.returncode, 0)
         self.assertIn("far.csv line 4", run.stdout + run.stderr)
+        self.assertNotIn("particle-steps", run.stdout, "no cost line for a case that cannot run")
 
 
 if __name__ == "__main__":

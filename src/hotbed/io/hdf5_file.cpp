@@ -275,6 +275,8 @@ Hdf5File& Hdf5File::operator=(Hdf5File&& other) noexcept {
   return *this;
 }
 
+void skip_hdf5_cleanup_at_exit() { H5dont_atexit(); }
+
 Hdf5File::~Hdf5File() { (void)close(); }
 
 Result<Hdf5File> Hdf5File::create(const std::filesystem::path& path) {
@@ -305,10 +307,14 @@ Status Hdf5File::flush() {
 Status Hdf5File::close() {
   if (!file_) return {};
   auto file = std::move(file_);
-  return guard(path_, "", "cannot close", [&]() -> Status {
+  Status closed = guard(path_, "", "cannot close", [&]() -> Status {
     file->close();
     return {};
   });
+  // A close that failed (its last writes found the disk full) leaves HDF5 a half-closed file:
+  // the wrapper's destructor would close it again and crash the process, so it is let go.
+  if (!closed.ok()) (void)file.release();
+  return closed;
 }
 
 bool Hdf5File::exists(std::string_view path) const {

@@ -32,6 +32,10 @@ class H5File;
 
 namespace hotbed::io {
 
+/// Keeps HDF5 from closing, at process exit, files left open: one whose close failed (a full
+/// disk) would crash it there. Call first thing in main(), before any other HDF5 call.
+void skip_hdf5_cleanup_at_exit();
+
 /// Scalar element types a dataset can hold.
 template <typename T>
 concept ScalarElement =

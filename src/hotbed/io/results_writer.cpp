@@ -7,6 +7,8 @@
 #include <system_error>
 #include <utility>
 
+#include "hotbed/io/disk_space.h"
+
 namespace hotbed::io {
 namespace {
 
@@ -231,6 +233,7 @@ Status ResultsWriter::check_timeseries_row(const TimeseriesRow& row) const {
 }
 
 Status ResultsWriter::append_timeseries(const TimeseriesRow& row) {
+  if (Status s = check_disk_space(dir_, 64 << 10, "a stats frame"); !s.ok()) return s;
   if (Status s = check_open(); !s.ok()) return s;
   if (Status s = check_timeseries_row(row); !s.ok()) return s;
   if (Status s = append_columns(file_, row); !s.ok()) return s;
@@ -295,6 +298,10 @@ Status ResultsWriter::write_snapshot(int index, double time_s, const SnapshotDat
     return error("/snapshots",
                  "snapshot index must be in [0, 999999], got " + std::to_string(index));
   }
+  // 13 doubles and an int or two per sphere, and the gas fields (doubled for HDF5's overhead).
+  const std::uintmax_t bytes =
+      2 * (data.position.size() * 120 + (data.gas ? data.gas->grid.cells() * 64 : 0));
+  if (Status s = check_disk_space(dir_, bytes, "a snapshot"); !s.ok()) return s;
   const std::string group = snapshot_group(index);
   const std::size_t n = data.position.size();
   if (data.velocity.size() != n || data.radius.size() != n || data.temperature.size() != n ||

@@ -6,6 +6,7 @@
 #include <system_error>
 #include <type_traits>
 
+#include "hotbed/io/disk_space.h"
 #include "hotbed/io/hdf5_file.h"
 
 namespace hotbed::sim {
@@ -158,6 +159,12 @@ Result<std::size_t> length_of(const Hdf5File& file, const std::string& path) {
 Status write_checkpoint(const std::filesystem::path& path, SimulationState& state,
                         const CheckpointInfo& info) {
   const std::filesystem::path partial = path.string() + ".partial";
+  // Per sphere: its fields, wall history and about ten list entries with their history.
+  const std::uintmax_t bytes = 2 * (state.particles.size() * 1200 + state.gas.voidage.size() * 64);
+  if (Status s = io::check_disk_space(path.parent_path().empty() ? "." : path.parent_path(), bytes,
+                                      "a checkpoint");
+      !s.ok())
+    return s;
   {
     auto file = Hdf5File::create(partial);
     if (!file.ok()) return file.error();
