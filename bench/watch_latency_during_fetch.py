@@ -14,17 +14,16 @@ usage: PYTHONPATH=client/python:build/python bench/watch_latency_during_fetch.py
 """
 import argparse
 import os
-import statistics
 import sys
 import tempfile
 import threading
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "tests", "support"))
+sys.path[:0] = [HERE, os.path.join(HERE, "..", "tests", "support")]
 from hotbed.client import Client, load_case  # noqa: E402
 from hotbed.pb import service_pb2  # noqa: E402
 from hotbed_server import ServerProcess  # noqa: E402
+from service_overhead import watch_python  # noqa: E402  (the same watcher and latency)
 
 CASE = os.path.join(HERE, "..", "cases", "demo.json")
 DEM_ONLY = {"gas.enabled": False, "energy.enabled": False, "bridges.enabled": False,
@@ -32,17 +31,6 @@ DEM_ONLY = {"gas.enabled": False, "energy.enabled": False, "bridges.enabled": Fa
             "numerics.duration_s": 0.05, "output.stats_interval_s": 0.005,
             "output.snapshot_interval_s": 0.05, "output.checkpoint_interval_s": 0.05}
 TINY = DEM_ONLY | {"settling.duration_s": 0.001, "numerics.duration_s": 0.001}
-
-
-def watch(address, job, latencies):
-    started = time.time()
-    with Client(address) as client:
-        for event in client.watch(job):
-            arrived = time.time()
-            if event.HasField("stats_frame"):
-                stamped = event.time.ToNanoseconds() * 1e-9
-                if stamped >= started:  # older frames come as history, not live
-                    latencies.append(arrived - stamped)
 
 
 def fetch_forever(address, job, out, stop):
@@ -55,7 +43,7 @@ def fetch_forever(address, job, out, stop):
 def measure(server, big_job, watchers, fetchers, tmp):
     latencies, stop = [], threading.Event()
     job = server.client.submit(CASE, overrides=DEM_ONLY)
-    threads = [threading.Thread(target=watch, args=(server.address, job.id, latencies))
+    threads = [threading.Thread(target=watch_python, args=(server.address, job.id, latencies, []))
                for _ in range(watchers)]
     pullers = [threading.Thread(target=fetch_forever,
                                 args=(server.address, big_job, os.path.join(tmp, f"f{k}"), stop))
