@@ -119,6 +119,8 @@ if(TARGET hotbed_python_stubs)
                      ${PROJECT_SOURCE_DIR})
   hotbed_python_test(reliability.cli_error_codes reliability 120
                      ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_cli_error_codes.py ${cli})
+  hotbed_python_test(reliability.identity_isolation reliability 300
+                     ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_identity_isolation.py ${server})
   hotbed_python_test(reliability.malformed_cases reliability 600
                      ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_malformed_cases.py ${server} ${cli})
 endif()
