@@ -54,12 +54,7 @@ void ParticleStore::resize(std::size_t n) {
 }
 
 void ParticleStore::permute(std::span<const std::int32_t> old_of_new) {
-  for_each_field([&](const char*, auto field) {
-    using T = typename decltype(field)::element_type;
-    std::vector<T> reordered(field.size());
-    for (std::size_t k = 0; k < field.size(); ++k) reordered[k] = field[old_of_new[k]];
-    std::copy(reordered.begin(), reordered.end(), field.begin());
-  });
+  select(old_of_new);  // every sphere listed: nothing dropped
 }
 
 void ParticleStore::select(std::span<const std::int32_t> old_of_new) {
