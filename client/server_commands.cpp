@@ -400,6 +400,12 @@ void add_server_commands(CLI::App& app, int& exit_code) {
                   job.id().c_str(), state_name(job.state()).c_str(), job.name().c_str(),
                   static_cast<long long>(p.step()), static_cast<long long>(p.total_steps()),
                   p.simulated_time_s(), p.end_time_s(), p.particle_steps_per_s());
+      if (job.has_placement()) {
+        const auto& where = job.placement();
+        std::printf("  %s job %s on %s (attempt %d)\n", where.executor().c_str(),
+                    where.executor_job_id().c_str(),
+                    where.node().empty() ? "no node yet" : where.node().c_str(), job.attempts());
+      }
       if (!job.error_message().empty()) std::printf("  error: %s\n", job.error_message().c_str());
     }
     exit_code = 0;

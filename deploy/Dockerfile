@@ -7,7 +7,7 @@ WORKDIR /src
 COPY . .
 RUN deploy/setup.sh \
  && cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DHOTBED_BUILD_TESTS=OFF -DHOTBED_BUILD_BENCH=OFF \
- && cmake --build /build -j"$(nproc)" --target hotbed hotbed-server \
+ && cmake --build /build -j"$(nproc)" --target hotbed hotbed-server hotbed-worker \
  && cmake --install /build --prefix /opt/hotbed
 
 FROM debian:12

@@ -16,8 +16,9 @@ if(HOTBED_PROTOS)
 endif()
 
 # Services: the gRPC stubs of each proto that declares one.
-set(HOTBED_SERVICE_PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/hotbed/v1/service.proto)
-if(TARGET hotbed_proto AND EXISTS ${HOTBED_SERVICE_PROTOS})
+set(HOTBED_SERVICE_PROTOS ${CMAKE_CURRENT_SOURCE_DIR}/hotbed/v1/service.proto
+                          ${CMAKE_CURRENT_SOURCE_DIR}/hotbed/v1/worker.proto)
+if(TARGET hotbed_proto)
   add_library(hotbed_grpc STATIC ${HOTBED_SERVICE_PROTOS})
   target_link_libraries(hotbed_grpc PUBLIC hotbed_proto gRPC::grpc++)
   protobuf_generate(TARGET hotbed_grpc LANGUAGE grpc

@@ -29,8 +29,20 @@ add_library(hotbed_server_service STATIC ${server_service_sources})
 target_link_libraries(hotbed_server_service PUBLIC hotbed_server_events hotbed_grpc hotbed_engine
                       gRPC::grpc++ gRPC::grpc++_reflection spdlog::spdlog CLI11::CLI11)
 
-# hotbed-server: the service, health checking, reflection and the worker pool.
+# hotbed_server_executor: where jobs run, in this process (the worker pool) or on Slurm.
+file(GLOB server_executor_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/executor/*.cpp)
+add_library(hotbed_server_executor STATIC ${server_executor_sources})
+target_link_libraries(hotbed_server_executor PUBLIC hotbed_server_worker spdlog::spdlog)
+
+# hotbed-server: the service, health checking, reflection and the executors.
 add_executable(hotbed-server ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(hotbed-server PRIVATE hotbed_server_service)
-target_link_libraries(hotbed-server PRIVATE hotbed_server_worker)
+target_link_libraries(hotbed-server PRIVATE hotbed_server_executor)
 install(TARGETS hotbed-server RUNTIME DESTINATION bin)
+
+# hotbed-worker: one attempt of a job on a cluster node, reporting to hotbed-server.
+file(GLOB server_node_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/node/*.cpp)
+add_executable(hotbed-worker ${server_node_sources})
+target_link_libraries(hotbed-worker PRIVATE hotbed_server_worker hotbed_grpc gRPC::grpc++
+                      CLI11::CLI11)
+install(TARGETS hotbed-worker RUNTIME DESTINATION bin)

@@ -1,14 +1,19 @@
 // hotbed-server: the simulation service (DESIGN.md §5). Wiring only: flags, the job store, the
-// worker pool where this build has one, the gRPC server with health checking and reflection,
-// and a graceful shutdown on SIGINT/SIGTERM.
+// executor that runs the jobs (here or on a Slurm cluster), the gRPC server with health
+// checking, reflection and the workers' report service, and a graceful shutdown on
+// SIGINT/SIGTERM.
 
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
+#include <pwd.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -17,13 +22,14 @@
 #include <string>
 
 #include "hotbed/io/hdf5_file.h"
+#include "server/executor/local_executor.h"
+#include "server/executor/slurm_executor.h"
 #include "server/queue/cancel_registry.h"
 #include "server/service/auth.h"
+#include "server/service/job_report_service.h"
 #include "server/service/simulation_service.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
-#include "server/worker/cost_calibration.h"
-#include "server/worker/worker_pool.h"
 
 namespace {
 
@@ -44,6 +50,9 @@ struct Flags {
   CaseLimits limits;
   double heartbeat_s = 10.0;
   double shutdown_grace_s = 10.0;
+  std::string executor = "local";
+  SlurmOptions slurm;
+  double slurm_poll_s = 2.0;
 };
 
 std::optional<std::string> read_file(const std::string& path) {
@@ -54,42 +63,35 @@ std::optional<std::string> read_file(const std::string& path) {
   return s.str();
 }
 
-/// The worker pool that runs the jobs, started after requeue_running() and before the service.
-class Workers {
- public:
-  Workers(JobStore& store, StreamHub& hub, CancelRegistry& cancels, const Flags& flags) {
-    WorkerOptions options;
-    options.total_threads = flags.threads;
-    options.max_concurrent = flags.max_concurrent;
-    // Jobs report to the cost model, which exists before the pool starts.
-    options.on_completed = [this](const params::CaseParams& p, const sim::RunSummary& s) {
-      costs_->job_completed(p, s);
-    };
-    pool_ = std::make_unique<WorkerPool>(store, hub, cancels, options);
-    costs_ = std::make_unique<CostCalibration>(flags.data, pool_->threads_per_job());
-    pool_->start();
-    spdlog::info("event=workers_started workers={} threads_per_job={}", pool_->workers(),
-                 pool_->threads_per_job());
+// This program's own directory, where hotbed-worker is installed beside it.
+std::filesystem::path own_directory() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path{} : exe.parent_path();
+}
+
+// The name of the user this server runs as (whose Slurm jobs it follows).
+std::string user_name() {
+  if (const passwd* pw = getpwuid(geteuid()); pw != nullptr) return pw->pw_name;
+  return std::to_string(geteuid());
+}
+
+/// The executor that --executor names.
+std::unique_ptr<Executor> make_executor(JobStore& store, StreamHub& hub, CancelRegistry& cancels,
+                                        const Flags& flags) {
+  if (flags.executor == "slurm") {
+    SlurmOptions slurm = flags.slurm;
+    slurm.threads_per_job = std::max(1, flags.threads);
+    if (slurm.worker.empty()) slurm.worker = own_directory() / "hotbed-worker";
+    if (slurm.worker_tls_ca.empty()) slurm.worker_tls_ca = flags.tls_cert;
+    if (slurm.user.empty()) slurm.user = user_name();
+    return std::make_unique<SlurmExecutor>(store, hub, cancels, std::move(slurm));
   }
-
-  /// Wakes idle workers (ServiceOptions::on_submit).
-  void notify() { pool_->notify(); }
-
-  /// Measured throughput [particle-steps/s] (ServiceOptions::throughput).
-  double throughput() const { return pool_->particle_steps_per_second(); }
-
-  /// The cost model's estimate of a case [s] (ServiceOptions::wall_estimate).
-  std::optional<double> wall_estimate(const params::CaseParams& p, std::int64_t particles) const {
-    return costs_->estimate(p, particles);
-  }
-
-  /// Stops the workers; running jobs checkpoint and stay RUNNING, to resume at the next start.
-  void stop() { pool_->stop(true); }
-
- private:
-  std::unique_ptr<CostCalibration> costs_;  // declared first: outlives the pool's jobs
-  std::unique_ptr<WorkerPool> pool_;
-};
+  WorkerOptions options;
+  options.total_threads = flags.threads;
+  options.max_concurrent = flags.max_concurrent;
+  return std::make_unique<LocalExecutor>(store, hub, cancels, std::move(options));
+}
 
 int serve(const Flags& flags) {
   // Tokens: required off loopback, optional on it.
@@ -137,52 +139,62 @@ int serve(const Flags& flags) {
     return 1;
   }
   JobStore& store = **opened;
-  if (auto requeued = store.requeue_running()) {
-    for (const auto& job : *requeued) spdlog::info("event=requeued job={}", job.id);
-  } else {
-    spdlog::error("event=requeue_failed error=\"{}\"", requeued.error().to_string());
+  StreamHub hub;
+  CancelRegistry cancels;
+
+  // The executor takes over what the last server left RUNNING before any call is served.
+  std::unique_ptr<Executor> executor = make_executor(store, hub, cancels, flags);
+  auto* slurm = dynamic_cast<SlurmExecutor*>(executor.get());
+  if (auto recovered = executor->recover(); !recovered.ok()) {
+    spdlog::error("event=recover_failed error=\"{}\"", recovered.error().to_string());
     return 1;
   }
   if (auto orphans = store.remove_orphan_dirs(); orphans && *orphans > 0) {
     spdlog::info("event=orphan_dirs_removed count={}", *orphans);
   }
 
-  StreamHub hub;
-  CancelRegistry cancels;
-  Workers workers(store, hub, cancels, flags);
-
-  ServiceOptions options;
-  options.limits = flags.limits;
-  options.threads = flags.threads;
-  options.max_concurrent = flags.max_concurrent;
-  options.tls = !flags.tls_cert.empty();
-  options.heartbeat_interval =
-      std::chrono::milliseconds(static_cast<std::int64_t>(flags.heartbeat_s * 1000.0));
-  options.on_submit = [&workers] { workers.notify(); };
-  options.throughput = [&workers] { return workers.throughput(); };
-  options.wall_estimate = [&workers](const params::CaseParams& p, std::int64_t particles) {
-    return workers.wall_estimate(p, particles);
-  };
-  SimulationService service(store, hub, &cancels, std::move(auth), std::move(options));
-
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   int port = 0;
   builder.AddListeningPort(flags.listen, credentials, &port);
+  JobReportService reports(store, hub, [slurm](double throughput) {
+    if (slurm != nullptr) slurm->record_throughput(throughput);
+  });
+  builder.RegisterService(&reports);
+  ServiceOptions options;
+
+  options.limits = flags.limits;
+  options.threads = flags.threads;
+  options.max_concurrent = flags.max_concurrent;
+  options.executor = executor->name();
+  options.tls = !flags.tls_cert.empty();
+  options.heartbeat_interval =
+      std::chrono::milliseconds(static_cast<std::int64_t>(flags.heartbeat_s * 1000.0));
+  Executor* runs = executor.get();
+  options.on_submit = [runs] { runs->notify(); };
+  options.throughput = [runs] { return runs->throughput(); };
+  options.wall_estimate = [runs](const params::CaseParams& p, std::int64_t particles) {
+    return runs->wall_estimate(p, particles);
+  };
+  SimulationService service(store, hub, &cancels, std::move(auth), std::move(options));
   builder.RegisterService(&service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) {
     spdlog::error("event=listen_failed listen={}", flags.listen);
-    workers.stop();
     return 1;
   }
+  // Workers on the nodes report to the port now bound (the listen address may name port 0).
+  if (slurm != nullptr && flags.slurm.report_address.empty())
+    slurm->set_report_address(flags.listen.substr(0, flags.listen.rfind(':')) + ":" +
+                              std::to_string(port));
+  executor->start();
   if (auto* health = server->GetHealthCheckService()) {
     health->SetServingStatus(kServiceName, true);
     health->SetServingStatus("", true);
   }
-  spdlog::info("event=serving listen={} port={} data={} tokens={} tls={}", flags.listen, port,
-               flags.data, !flags.tokens.empty(), !flags.tls_cert.empty());
+  spdlog::info("event=serving listen={} port={} data={} tokens={} tls={} executor={}", flags.listen,
+               port, flags.data, !flags.tokens.empty(), !flags.tls_cert.empty(), executor->name());
 
   // SIGINT/SIGTERM: blocked everywhere (threads inherit the mask), taken by sigwait here.
   sigset_t signals;
@@ -202,7 +214,7 @@ int serve(const Flags& flags) {
       std::chrono::system_clock::now() +
       std::chrono::milliseconds(static_cast<std::int64_t>(flags.shutdown_grace_s * 1000.0)));
   server->Wait();
-  workers.stop();
+  executor->stop();
   spdlog::info("event=stopped");
   return 0;
 }
@@ -223,7 +235,9 @@ int main(int argc, char** argv) {
   app.add_option("--listen", flags.listen, "HOST:PORT to listen on")->capture_default_str();
   app.add_option("--data", flags.data, "data directory (job store and job files)")
       ->capture_default_str();
-  app.add_option("--threads", flags.threads, "engine threads shared by the jobs; 0: every core")
+  app.add_option("--threads", flags.threads,
+                 "engine threads shared by the jobs; 0: every core (with --executor slurm: "
+                 "threads, and cores, of each job; 0: 1)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--max-concurrent", flags.max_concurrent, "jobs run at once")
       ->check(CLI::PositiveNumber)
@@ -261,7 +275,39 @@ int main(int argc, char** argv) {
                  "how long calls may finish at shutdown [s]")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--executor", flags.executor,
+                 "where jobs run: local (worker threads here) or slurm (sbatch to a cluster)")
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->capture_default_str();
+  app.add_option("--slurm-partition", flags.slurm.partition, "sbatch --partition");
+  app.add_option("--slurm-account", flags.slurm.account, "sbatch --account");
+  app.add_option("--slurm-time-limit", flags.slurm.time_limit,
+                 "sbatch --time of each attempt, e.g. 2:00:00 (a job longer than that resumes "
+                 "in a new Slurm job)");
+  app.add_option("--slurm-sbatch-option", flags.slurm.extra_sbatch,
+                 "one more sbatch option, e.g. --slurm-sbatch-option=--qos=long (repeatable)")
+      ->allow_extra_args(false);
+  app.add_option("--slurm-signal-lead", flags.slurm.signal_lead_s,
+                 "seconds before the time limit at which the worker checkpoints [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--slurm-worker", flags.slurm.worker,
+                 "hotbed-worker as the nodes see it; default: beside hotbed-server");
+  app.add_option("--slurm-report-address", flags.slurm.report_address,
+                 "HOST:PORT at which the nodes reach this server; default: the listen address");
+  app.add_option("--slurm-worker-ca", flags.slurm.worker_tls_ca,
+                 "PEM roots the workers check this server's certificate with; default: "
+                 "--tls-cert");
+  app.add_option("--slurm-poll", flags.slurm_poll_s, "how often squeue is asked [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--slurm-max-failed-attempts", flags.slurm.max_failed_attempts,
+                 "attempts in a row lost without progress before a job fails")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  flags.slurm.poll_interval =
+      std::chrono::milliseconds(static_cast<std::int64_t>(flags.slurm_poll_s * 1000.0));
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%fZ level=%l %v", spdlog::pattern_time_type::utc);
   return serve(flags);
 }

@@ -33,6 +33,9 @@ foreach(tier unit physics service reliability slow)
     if(stem MATCHES "^server_worker_")  # server_worker_*.cpp: the worker pool, with the engine
       target_link_libraries(${target} PRIVATE hotbed_server_worker)
     endif()
+    if(stem MATCHES "^server_executor_")  # server_executor_*.cpp: executors and Slurm commands
+      target_link_libraries(${target} PRIVATE hotbed_server_executor)
+    endif()
     target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main)
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
     target_compile_definitions(${target} PRIVATE HOTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -104,6 +107,11 @@ if(TARGET hotbed_python_stubs)
   # Settle once, then fan out: sweep combinations from one settled bed against local runs.
   hotbed_python_test(service.settle_once_sweep service 600
                      ${CMAKE_CURRENT_SOURCE_DIR}/service/test_settle_once_sweep.py ${server} ${cli}
+                     ${PROJECT_SOURCE_DIR})
+  # --executor slurm against a real single-node Slurm cluster that the test starts (as root):
+  # a sweep, live frames, cancel, the time-limit signal, kill -9 of a worker and of the server.
+  hotbed_python_test(service.slurm_executor service 900
+                     ${CMAKE_CURRENT_SOURCE_DIR}/service/test_slurm_executor.py ${server} ${cli}
                      ${PROJECT_SOURCE_DIR})
   # The reliability suite beyond the C++ tests (tests/reliability/): particle-file cases through
   # a real server from the CLI and the Python client; the data directory on a full disk (a

@@ -41,6 +41,13 @@ v1::Job to_proto(const JobRecord& r, bool full, int queue_position) {
   if (r.ended_ms) set_time(job.mutable_end_time(), *r.ended_ms);
   copy_progress(r.progress, *job.mutable_progress());
   job.set_queue_position(r.state == JobState::kQueued ? queue_position : 0);
+  job.set_attempts(r.attempts);
+  if (!r.placement.executor_job_id.empty()) {
+    // Slurm is the one executor that places jobs outside the server.
+    job.mutable_placement()->set_executor("slurm");
+    job.mutable_placement()->set_executor_job_id(r.placement.executor_job_id);
+    job.mutable_placement()->set_node(r.placement.node);
+  }
   if (r.state == JobState::kFailed) {
     job.set_error_message(r.error.empty() ? r.message : r.error);
   } else if (r.state == JobState::kCancelled) {

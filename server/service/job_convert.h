@@ -7,13 +7,11 @@
 #include <string>
 
 #include "hotbed/v1/service.pb.h"
+#include "server/events/event_kinds.h"
 #include "server/events/job_state_proto.h"
 #include "server/store/job_store.h"
 
 namespace hotbed::server {
-
-/// Store kind of an event holding a StateChange (other writers choose their own kinds).
-inline constexpr std::string_view kServiceStateEventKind = "state";
 
 /// A stored job as a v1::Job. `full` adds case_spec (parsed back from the stored JSON);
 /// `queue_position` is 1 for the next QUEUED job to start, 0 when not queued.

@@ -28,9 +28,10 @@ struct ServiceOptions {
   /// Where relative particle-file paths of submitted cases are looked up; empty: DATA/cases.
   std::filesystem::path case_base_dir;
   CaseLimits limits;
-  int threads = 0;         ///< --threads, reported by GetServerInfo [-]
-  int max_concurrent = 1;  ///< --max-concurrent, reported by GetServerInfo [-]
-  bool tls = false;        ///< the server listens with TLS (a capability)
+  int threads = 0;                 ///< --threads, reported by GetServerInfo [-]
+  int max_concurrent = 1;          ///< --max-concurrent, reported by GetServerInfo [-]
+  std::string executor = "local";  ///< --executor, reported by GetServerInfo
+  bool tls = false;                ///< the server listens with TLS (a capability)
   /// A WatchJob stream that sent nothing for this long sends a Heartbeat.
   std::chrono::milliseconds heartbeat_interval{10000};
   int watch_batch = 256;               ///< events read from the store at a time per stream

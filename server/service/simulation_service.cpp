@@ -298,8 +298,8 @@ v1::Job SimulationService::job_message(const JobRecord& record, bool full) {
 void SimulationService::record_state_change(const std::string& job_id, v1::JobState from,
                                             v1::JobState to, const std::string& message) {
   const v1::JobEvent event = make_state_change(from, to, message);
-  auto seq = ctx_.store.append_event(job_id, std::string(kServiceStateEventKind),
-                                     event.SerializeAsString());
+  auto seq =
+      ctx_.store.append_event(job_id, std::string(kStateEventKind), event.SerializeAsString());
   if (seq) ctx_.hub.publish(job_id, *seq);
   const auto state = from_proto(to);
   if (state && is_terminal(*state)) ctx_.hub.close(job_id);
@@ -566,6 +566,7 @@ grpc::Status SimulationService::info(const std::string& identity, v1::ServerInfo
   }
   response.set_threads(ctx_.options.threads);
   response.set_max_concurrent(ctx_.options.max_concurrent);
+  response.set_executor(ctx_.options.executor);
   response.set_queue_depth(static_cast<int>(counts->at(JobState::kQueued)));
   response.set_running(static_cast<int>(counts->at(JobState::kRunning)));
   response.set_measured_particle_steps_per_s(ctx_.measured_throughput());

@@ -25,7 +25,7 @@ namespace {
 
 // One entry per schema version; entry i takes the database from version i to i + 1. Released
 // entries are never edited: a change of layout is a new entry at the end.
-constexpr std::array<const char*, 3> kMigrations = {
+constexpr std::array<const char*, 4> kMigrations = {
     R"sql(
 CREATE TABLE jobs (
   ord INTEGER PRIMARY KEY AUTOINCREMENT,  -- creation order: list() pages, the queue's order
@@ -69,6 +69,16 @@ ALTER TABLE jobs ADD COLUMN start_job_id TEXT NOT NULL DEFAULT '';
     // 3: the engine's throughput of a RUNNING job at its last progress report.
     R"sql(
 ALTER TABLE jobs ADD COLUMN particle_steps_per_s REAL NOT NULL DEFAULT 0;
+)sql",
+    // 4: where an executor other than the in-process workers placed a RUNNING job (its Slurm
+    // job id and node), the hash of the token its worker reports with, and the worker's
+    // numbering of the events of that attempt stored so far (reported again: not stored twice).
+    R"sql(
+ALTER TABLE jobs ADD COLUMN executor_job_id TEXT NOT NULL DEFAULT '';
+ALTER TABLE jobs ADD COLUMN executor_node TEXT NOT NULL DEFAULT '';
+ALTER TABLE jobs ADD COLUMN worker_token_sha256 TEXT NOT NULL DEFAULT '';
+ALTER TABLE jobs ADD COLUMN reported_attempt INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE jobs ADD COLUMN reported_seq INTEGER NOT NULL DEFAULT 0;
 )sql"};
 
 constexpr std::size_t kMaxShortField = 256;  // request_id, name, label keys and values [bytes]
@@ -169,13 +179,15 @@ std::optional<std::int64_t> decode_page_token(const std::string& token) {
 
 // Job columns in the order read_job() reads them; list() leaves the case out and reads the
 // ord after them, at index kJobColumnCount.
-constexpr int kJobColumnCount = 20;
+constexpr int kJobColumnCount = 22;
 
 std::string job_columns(bool with_case) {
   return std::string("id, request_id, owner, name, labels, state, ") +
          (with_case ? "case_json" : "''") +
          ", case_hash, created_ms, started_ms, ended_ms, message, error, step, total_steps, "
-         "simulated_time_s, end_time_s, attempts, cancel_requested, particle_steps_per_s";
+         "simulated_time_s, end_time_s, attempts, cancel_requested, executor_job_id, "
+         "executor_node, "
+         "particle_steps_per_s";
 }
 
 std::optional<std::int64_t> optional_int(const SQLite::Column& c) {
@@ -263,6 +275,8 @@ struct JobStore::Impl {
     r.progress.end_time_s = q.getColumn(16).getDouble();
     r.attempts = q.getColumn(17).getInt();
     r.cancel_requested = q.getColumn(18).getInt() != 0;
+    r.placement.executor_job_id = q.getColumn(19).getString();
+    r.placement.node = q.getColumn(20).getString();
     r.progress.particle_steps_per_s = q.getColumn(kJobColumnCount - 1).getDouble();
     return r;
   }
@@ -431,6 +445,17 @@ StoreResult<JobRecord> JobStore::get(const std::string& owner, const std::string
     auto job = impl_->find(id, &owner);
     if (!job) return not_found(id);
     return std::move(*job);
+  });
+}
+
+StoreResult<JobRecord> JobStore::find(const std::string& id) {
+  return impl_->guarded("find", [&]() -> StoreResult<JobRecord> {
+    std::vector<FieldError> errors;
+    check_job_id(errors, id);
+    if (!errors.empty()) return invalid(std::move(errors));
+    auto job = impl_->find(id);
+    if (!job) return not_found(id);
+    return *job;
   });
 }
 
@@ -607,6 +632,12 @@ ORDER BY ord LIMIT 1)sql");
     const std::string id = q.getColumn(0).getString();
     q.reset();
     impl_->set_state(id, JobState::kRunning, "claimed by a worker");
+    // A new attempt: where the last one ran, and what its worker reported, is of the past.
+    SQLite::Statement clear(impl_->db, R"sql(
+UPDATE jobs SET executor_job_id = '', executor_node = '', worker_token_sha256 = '',
+  reported_attempt = attempts, reported_seq = 0 WHERE id = ?)sql");
+    clear.bind(1, id);
+    clear.exec();
     txn.commit();
     return impl_->find(id);
   });
@@ -821,6 +852,172 @@ StoreResult<int> JobStore::remove_orphan_dirs() {
       ++removed;
     }
     return removed;
+  });
+}
+
+StoreResult<std::vector<JobRecord>> JobStore::running_jobs() {
+  return impl_->guarded("running_jobs", [&]() -> StoreResult<std::vector<JobRecord>> {
+    SQLite::Statement q(impl_->db, "SELECT " + job_columns(true) +
+                                       " FROM jobs WHERE state = 'RUNNING' ORDER BY ord");
+    std::vector<JobRecord> jobs;
+    while (q.executeStep()) jobs.push_back(impl_->read_job(q));
+    return jobs;
+  });
+}
+
+StoreResult<JobRecord> JobStore::requeue(const std::string& id, const std::string& message) {
+  return impl_->guarded(
+      "requeue",
+      [&]() -> StoreResult<JobRecord> {
+        std::vector<FieldError> errors;
+        check_job_id(errors, id);
+        if (!errors.empty()) return invalid(std::move(errors));
+        SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
+        auto job = impl_->find(id);
+        if (!job) return not_found(id);
+        if (job->state != JobState::kRunning) {
+          return precondition("job " + id + " is " + state_text(job->state) +
+                              ", not RUNNING; only a RUNNING job goes back to the queue");
+        }
+        impl_->set_state(id, JobState::kQueued, message);
+        txn.commit();
+        return *impl_->find(id);
+      },
+      /*record=*/true);
+}
+
+StoreStatus JobStore::place(const std::string& id, const std::string& executor_job_id,
+                            const std::string& worker_token_sha256) {
+  return impl_->guarded(
+      "place",
+      [&]() -> StoreStatus {
+        std::vector<FieldError> errors;
+        check_job_id(errors, id);
+        if (executor_job_id.empty())
+          errors.push_back({"executor_job_id", "must not be empty, got \"\""});
+        check_length(errors, "executor_job_id", executor_job_id);
+        if (!errors.empty()) return invalid(std::move(errors));
+        SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
+        auto job = impl_->find(id);
+        if (!job) return not_found(id);
+        if (job->state != JobState::kRunning) {
+          return precondition("job " + id + " is " + state_text(job->state) +
+                              "; only a RUNNING job is placed");
+        }
+        SQLite::Statement q(impl_->db,
+                            "UPDATE jobs SET executor_job_id = ?, worker_token_sha256 = ? "
+                            "WHERE id = ?");
+        q.bind(1, executor_job_id);
+        q.bind(2, worker_token_sha256);
+        q.bind(3, id);
+        q.exec();
+        txn.commit();
+        return {};
+      },
+      /*record=*/true);
+}
+
+StoreStatus JobStore::set_node(const std::string& id, const std::string& node) {
+  return impl_->guarded("set_node", [&]() -> StoreStatus {
+    std::vector<FieldError> errors;
+    check_job_id(errors, id);
+    check_length(errors, "node", node);
+    if (!errors.empty()) return invalid(std::move(errors));
+    SQLite::Statement q(impl_->db, "UPDATE jobs SET executor_node = ? WHERE id = ?");
+    q.bind(1, node);
+    q.bind(2, id);
+    if (q.exec() == 0) return not_found(id);
+    return {};
+  });
+}
+
+StoreResult<WorkerCredentials> JobStore::worker_credentials(const std::string& id) {
+  return impl_->guarded("worker_credentials", [&]() -> StoreResult<WorkerCredentials> {
+    SQLite::Statement q(impl_->db,
+                        "SELECT worker_token_sha256, attempts, reported_seq, state FROM jobs "
+                        "WHERE id = ?");
+    q.bind(1, id);
+    if (!q.executeStep()) return not_found(id);
+    WorkerCredentials c;
+    c.token_sha256 = q.getColumn(0).getString();
+    c.attempt = q.getColumn(1).getInt();
+    c.reported_seq = q.getColumn(2).getInt64();
+    c.state = parse_job_state(q.getColumn(3).getString()).value_or(JobState::kFailed);
+    return c;
+  });
+}
+
+StoreResult<ReportedAppend> JobStore::append_reported(const std::string& id, int attempt,
+                                                      std::int64_t first_seq,
+                                                      const std::vector<ReportedEvent>& events) {
+  return impl_->guarded("append_reported", [&]() -> StoreResult<ReportedAppend> {
+    std::vector<FieldError> errors;
+    check_job_id(errors, id);
+    if (first_seq < 1)
+      errors.push_back({"first_seq", "must be >= 1, got " + std::to_string(first_seq)});
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const std::string field = "events[" + std::to_string(i) + "].kind";
+      if (events[i].kind.empty()) errors.push_back({field, "must not be empty, got \"\""});
+      check_length(errors, field, events[i].kind);
+    }
+    if (!errors.empty()) return invalid(std::move(errors));
+    SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
+    std::int64_t reported = 0;
+    {
+      SQLite::Statement q(impl_->db, "SELECT attempts, reported_seq, state FROM jobs WHERE id = ?");
+      q.bind(1, id);
+      if (!q.executeStep()) return not_found(id);
+      if (q.getColumn(0).getInt() != attempt) {
+        return precondition("job " + id + " is at attempt " +
+                            std::to_string(q.getColumn(0).getInt()) + ", not " +
+                            std::to_string(attempt) + "; a worker of an earlier attempt reports");
+      }
+      if (q.getColumn(2).getString() != "RUNNING") {
+        return precondition("job " + id + " is " + q.getColumn(2).getString() +
+                            "; only a RUNNING job's worker reports events");
+      }
+      reported = q.getColumn(1).getInt64();
+    }
+    // The worker sends again what it has no acknowledgement for: what is already stored is
+    // skipped, and a batch that starts past the next one expected would leave a gap.
+    if (first_seq > reported + 1) {
+      return precondition("job " + id + ": the worker's events start at " +
+                          std::to_string(first_seq) + " but " + std::to_string(reported) +
+                          " are stored; send from " + std::to_string(reported + 1));
+    }
+    std::int64_t seq = 0;
+    {
+      SQLite::Statement q(impl_->db,
+                          "SELECT COALESCE(MAX(seq), 0) FROM job_events WHERE job_id = ?");
+      q.bind(1, id);
+      q.executeStep();
+      seq = q.getColumn(0).getInt64();
+    }
+    ReportedAppend appended;
+    const std::int64_t ms = now_ms();
+    SQLite::Statement insert(
+        impl_->db,
+        "INSERT INTO job_events (job_id, seq, kind, payload, time_ms) VALUES (?, ?, ?, ?, ?)");
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      if (first_seq + static_cast<std::int64_t>(i) <= reported) continue;
+      const ReportedEvent& e = events[i];
+      insert.bind(1, id);
+      insert.bind(2, ++seq);
+      insert.bind(3, e.kind);
+      insert.bind(4, e.payload.empty() ? "" : e.payload.data(), static_cast<int>(e.payload.size()));
+      insert.bind(5, ms);
+      insert.exec();
+      insert.reset();
+      appended.stored.push_back(JobEvent{id, seq, e.kind, e.payload, ms});
+    }
+    appended.acknowledged_seq =
+        std::max(reported, first_seq + static_cast<std::int64_t>(events.size()) - 1);
+    SQLite::Statement update(impl_->db, "UPDATE jobs SET reported_seq = ? WHERE id = ?");
+    update.bind(1, appended.acknowledged_seq);
+    update.bind(2, id);
+    update.exec();
+    txn.commit();
+    return appended;
   });
 }
 

@@ -53,6 +53,42 @@ struct JobProgress {
   double particle_steps_per_s = 0.0;  ///< the engine's throughput so far in this attempt
 };
 
+/// One numbered event of a job (a stats frame, a state change, a log line, …).
+struct JobEvent {
+  std::string job_id;
+  std::int64_t seq = 0;      ///< 1, 2, 3, … per job, without gaps
+  std::string kind;          ///< chosen by the writer, e.g. "frame", "state", "log"
+  std::string payload;       ///< opaque bytes (a serialized proto message)
+  std::int64_t time_ms = 0;  ///< unix time [ms]
+};
+
+/// Where an executor other than the in-process workers placed a RUNNING job (server/executor/);
+/// empty for jobs run in the server's own process, and again at each new attempt.
+struct Placement {
+  std::string executor_job_id;  ///< e.g. the Slurm job id
+  std::string node;             ///< the node the job runs on, once known
+};
+
+/// What a job's remote worker authenticates and numbers its reports with.
+struct WorkerCredentials {
+  std::string token_sha256;       ///< SHA-256 of the attempt's worker token; empty: none issued
+  int attempt = 0;                ///< the job's current attempt (JobRecord::attempts)
+  std::int64_t reported_seq = 0;  ///< the last of the attempt's worker-numbered events stored
+  JobState state = JobState::kQueued;
+};
+
+/// One event as a remote worker reports it; stored with the job's next seq.
+struct ReportedEvent {
+  std::string kind;
+  std::string payload;
+};
+
+/// What append_reported() did.
+struct ReportedAppend {
+  std::int64_t acknowledged_seq = 0;  ///< the worker's events up to here are stored
+  std::vector<JobEvent> stored;       ///< the events stored by this call, with their job seq
+};
+
 /// One job as stored.
 struct JobRecord {
   std::string id;  ///< "j-" and 16 random lowercase hex digits
@@ -71,6 +107,7 @@ struct JobRecord {
   JobProgress progress;
   int attempts = 0;               ///< times a worker claimed it (> 1 after crash recovery)
   bool cancel_requested = false;  ///< cancel() was called while it was RUNNING
+  Placement placement;            ///< where an executor placed it (current attempt)
 };
 
 /// Which of an owner's jobs list() returns.
@@ -83,15 +120,6 @@ struct ListFilter {
 struct JobPage {
   std::vector<JobRecord> jobs;
   std::string next_page_token;  ///< pass to list() for the next page; empty on the last page
-};
-
-/// One numbered event of a job (a stats frame, a state change, a log line, …).
-struct JobEvent {
-  std::string job_id;
-  std::int64_t seq = 0;      ///< 1, 2, 3, … per job, without gaps
-  std::string kind;          ///< chosen by the writer, e.g. "frame", "state", "log"
-  std::string payload;       ///< opaque bytes (a serialized proto message)
-  std::int64_t time_ms = 0;  ///< unix time [ms]
 };
 
 class JobStore {
@@ -123,6 +151,10 @@ class JobStore {
 
   /// The owner's job `id`; NOT_FOUND when absent or owned by anyone else.
   StoreResult<JobRecord> get(const std::string& owner, const std::string& id);
+
+  /// Job `id` whoever owns it; NOT_FOUND when absent. For executors and the reports of their
+  /// workers, which know the id from the queue.
+  StoreResult<JobRecord> find(const std::string& id);
 
   /// The owner's jobs matching `filter`, oldest first, `page_size` at a time (0: the
   /// default; above kMaxPageSize: kMaxPageSize). `page_token` is empty for the first page,
@@ -179,6 +211,34 @@ class JobStore {
 
   /// DIR/jobs/<id>/, created if missing. The id must have the form of a job id.
   StoreResult<std::filesystem::path> job_dir(const std::string& id);
+
+  /// Every RUNNING job, all owners, oldest first (for an executor that reattaches at startup).
+  StoreResult<std::vector<JobRecord>> running_jobs();
+
+  /// Puts RUNNING job `id` back in the queue because its executor lost it without an outcome
+  /// (the Slurm job ended, its worker died): the next claim resumes it from its checkpoint.
+  /// Only executors call this; FAILED_PRECONDITION when the job is not RUNNING.
+  StoreResult<JobRecord> requeue(const std::string& id, const std::string& message);
+
+  /// Records where RUNNING job `id`'s current attempt was placed and the SHA-256 of the token
+  /// its worker reports with.
+  StoreStatus place(const std::string& id, const std::string& executor_job_id,
+                    const std::string& worker_token_sha256);
+
+  /// Records the node job `id` runs on.
+  StoreStatus set_node(const std::string& id, const std::string& node);
+
+  /// The token hash, attempt and reported events of job `id`'s remote worker.
+  StoreResult<WorkerCredentials> worker_credentials(const std::string& id);
+
+  /// Appends the events a remote worker numbered first_seq, first_seq + 1, … for `attempt`,
+  /// skipping those already stored (a batch sent again after a lost acknowledgement), in one
+  /// transaction with the new acknowledged count: no event is stored twice and, because a
+  /// batch may not start past the next expected number, none is left out. FAILED_PRECONDITION
+  /// when the job is not RUNNING, is at another attempt, or the batch would leave a gap.
+  StoreResult<ReportedAppend> append_reported(const std::string& id, int attempt,
+                                              std::int64_t first_seq,
+                                              const std::vector<ReportedEvent>& events);
 
   /// Deletes job directories without a job (left when a crash hit remove() between the
   /// database and the files); returns how many. For startup, next to requeue_running().

@@ -12,16 +12,11 @@
 #include "hotbed/sim/run.h"
 #include "hotbed/stats/frame_stats.h"
 #include "hotbed/v1/service.pb.h"
+#include "server/events/event_kinds.h"
 #include "server/events/job_state_proto.h"
 #include "server/queue/job_state.h"
 
 namespace hotbed::server {
-
-/// JobEvent::kind of a stored StatsFrame, StateChange and LogLine.
-inline constexpr std::string_view kFrameEventKind = "frame";
-inline constexpr std::string_view kStateEventKind = "state";
-inline constexpr std::string_view kLogEventKind = "log";
-inline constexpr std::string_view kAlarmEventKind = "alarm";
 
 /// The JobProgress of a run: `progress` as sim::run reports it, plus `earlier_wall_seconds` [s]
 /// spent by the job's earlier runs (before a restart). The remaining wall time is estimated from

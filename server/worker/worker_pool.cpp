@@ -14,54 +14,20 @@
 #include <system_error>
 #include <utility>
 
-#include "hotbed/case/case_json.h"
-#include "hotbed/case/case_loader.h"
-#include "hotbed/case/to_params.h"
 #include "hotbed/sim/run.h"
 #include "hotbed/stats/frame_stats.h"
 #include "server/worker/event_writer.h"
+#include "server/worker/job_event_sink.h"
 #include "server/worker/job_events.h"
+#include "server/worker/job_log_file.h"
+#include "server/worker/job_observer.h"
+#include "server/worker/job_preparation.h"
 
 namespace hotbed::server {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr const char* kCheckpointName = "checkpoint.h5";
-constexpr const char* kCaseName = "case.json";
-constexpr const char* kLogName = "log.txt";
-/// Least wall-clock time between two progress writes of a job (every frame is an event anyway).
-constexpr auto kProgressEvery = std::chrono::milliseconds(200);
-/// Events read per call when a resumed job looks for its last stored frame.
-constexpr int kScanPage = 1000;
-
-// Now as "2026-12-12T11:30:00.123Z".
-std::string utc_now_text() {
-  const auto now = std::chrono::system_clock::now();
-  const std::time_t t = std::chrono::system_clock::to_time_t(now);
-  const auto ms =
-      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char text[64];
-  std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900,
-                tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec, static_cast<int>(ms));
-  return text;
-}
-
-std::string_view level_name(v1::LogLevel level) {
-  switch (level) {
-    case v1::LOG_LEVEL_DEBUG:
-      return "DEBUG";
-    case v1::LOG_LEVEL_WARNING:
-      return "WARNING";
-    case v1::LOG_LEVEL_ERROR:
-      return "ERROR";
-    default:
-      return "INFO";
-  }
-}
 
 // "%.6g" of a number, for messages.
 std::string number(double value) {
@@ -70,36 +36,27 @@ std::string number(double value) {
   return text;
 }
 
-// Writes `text` to `file` whole; false on any failure.
-bool write_file(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  return static_cast<bool>(out);
-}
-
-// One job's event channel: queues each event for the job's EventWriter (which stores it and
-// publishes it off the engine thread), and mirrors what happens in the job's log.txt. A store
-// failure here costs the event, never the run; it is noted in log.txt.
-class JobChannel {
+// One job's event channel inside the server: queues each event for the job's EventWriter
+// (which stores it and publishes it off the engine thread), and mirrors what happens in the
+// job's log.txt. A store failure here costs the event, never the run; it is noted in log.txt.
+class JobChannel : public JobEventSink {
  public:
   JobChannel(JobStore& store, StreamHub& hub, std::string id, const fs::path& log_file)
-      : writer_(
+      : log_(log_file),
+        writer_(
             store, hub, std::move(id),
             [this](const std::string& what) { note(v1::LOG_LEVEL_ERROR, what); },
-            [this] { disk_full(); }) {
-    if (!log_file.empty()) log_.open(log_file, std::ios::app);
-  }
+            [this] { disk_full(); }) {}
 
   /// What to do, once, when the store finds the disk full (stop the run): set before it runs.
   void on_disk_full(std::function<void()> stop) {
-    std::lock_guard lock(log_mutex_);
+    std::lock_guard lock(stop_mutex_);
     stop_for_disk_ = std::move(stop);
   }
   /// Whether the store found the disk full while the job ran.
   bool found_disk_full() const { return disk_full_.load(); }
 
-  void emit(std::string_view kind, const v1::JobEvent& event) {
+  void emit(std::string_view kind, const v1::JobEvent& event) override {
     std::string payload;
     if (!event.SerializeToString(&payload)) {
       note(v1::LOG_LEVEL_ERROR, "an event of kind " + std::string(kind) + " could not be encoded");
@@ -108,39 +65,17 @@ class JobChannel {
     writer_.emit(std::string(kind), std::move(payload));
   }
 
-  /// Queues a progress update for the store.
-  void progress(const JobProgress& p) { writer_.progress(p); }
+  void progress(const JobProgress& p) override { writer_.progress(p); }
+  void note(v1::LogLevel level, std::string_view text) override { log_.note(level, text); }
+
   /// Waits until every event and progress update so far is stored.
   void flush() { writer_.flush(); }
-
-  /// Each line of `text` as a LogLine event and a line of log.txt.
-  void log(std::string_view text) {
-    std::size_t begin = 0;
-    while (begin <= text.size()) {
-      const std::size_t end = std::min(text.find('\n', begin), text.size());
-      const std::string_view line = text.substr(begin, end - begin);
-      if (!line.empty() || text.empty()) {
-        const v1::LogLevel level = log_level_of(line);
-        note(level, line);
-        emit(kLogEventKind, log_event(level, line));
-      }
-      begin = end + 1;
-    }
-  }
 
   /// A StateChange event, and a line of log.txt.
   void state(std::optional<JobState> from, JobState to, const std::string& message) {
     note(v1::LOG_LEVEL_INFO,
          "state " + std::string(job_state_name(to)) + (message.empty() ? "" : ": " + message));
     emit(kStateEventKind, state_event(from, to, message));
-  }
-
-  /// A line of log.txt only; from the engine's thread or the writer's.
-  void note(v1::LogLevel level, std::string_view text) {
-    std::lock_guard lock(log_mutex_);
-    if (!log_.is_open()) return;
-    log_ << utc_now_text() << ' ' << level_name(level) << ' ' << text << '\n';
-    log_.flush();
   }
 
  private:
@@ -150,95 +85,17 @@ class JobChannel {
     if (disk_full_.exchange(true)) return;
     std::function<void()> stop;
     {
-      std::lock_guard lock(log_mutex_);
+      std::lock_guard lock(stop_mutex_);
       stop = stop_for_disk_;
     }
     if (stop) stop();
   }
 
   std::atomic<bool> disk_full_{false};
+  std::mutex stop_mutex_;
   std::function<void()> stop_for_disk_;
-  std::mutex log_mutex_;
-  std::ofstream log_;
+  JobLogFile log_;
   EventWriter writer_;  ///< last: its thread may call note() until it is joined
-};
-
-// What the earlier runs of a resumed job left in its events.
-struct EarlierRuns {
-  std::int64_t last_frame_step = -1;  ///< step of the last stored frame; -1: none
-  double wall_seconds = 0.0;          ///< wall-clock time they spent, as of that frame [s]
-};
-
-EarlierRuns scan_events(JobStore& store, const std::string& id) {
-  EarlierRuns earlier;
-  std::int64_t from = 1;
-  for (;;) {
-    auto page = store.events(id, from, kScanPage);
-    if (!page.ok() || page->empty()) break;
-    for (const JobEvent& stored : *page) {
-      v1::JobEvent event;
-      if (stored.kind != kFrameEventKind || !event.ParseFromString(stored.payload)) continue;
-      if (!event.has_stats_frame()) continue;
-      earlier.last_frame_step = std::max(earlier.last_frame_step, event.stats_frame().step());
-      earlier.wall_seconds = event.stats_frame().progress().wall_seconds();
-    }
-    from = page->back().seq + 1;
-    if (static_cast<int>(page->size()) < kScanPage) break;
-  }
-  return earlier;
-}
-
-// Turns what sim::run reports into the job's events and progress. Frames at or before
-// `skip_through_step` were stored by an earlier run of the job and are not stored again.
-class JobObserver : public sim::Observer {
- public:
-  JobObserver(JobChannel& channel, EarlierRuns earlier) : channel_(channel), earlier_(earlier) {}
-
-  void on_frame(const stats::FrameStats& frame, const sim::Progress& progress) override {
-    last_ = progress;
-    has_progress_ = true;
-    flushed_ = false;
-    if (frame.step > earlier_.last_frame_step)
-      channel_.emit(kFrameEventKind,
-                    frame_event(frame, progress_message(progress, earlier_.wall_seconds)));
-    const auto now = std::chrono::steady_clock::now();
-    if (!progress_written_ || now - last_write_ >= kProgressEvery) write_progress(now);
-  }
-
-  void on_log(const std::string& line) override { channel_.log(line); }
-
-  void on_alarm(const sim::Alarm& alarm) override {
-    if (alarm.step <= earlier_.last_frame_step) return;  // raised and stored by an earlier run
-    channel_.note(v1::LOG_LEVEL_WARNING, "defluidization alarm: " + alarm.message);
-    channel_.emit(kAlarmEventKind, alarm_event(alarm));
-  }
-
-  /// Stores the latest progress if a frame came after the last write.
-  void flush() {
-    if (has_progress_ && !flushed_) write_progress(std::chrono::steady_clock::now());
-  }
-
- private:
-  void write_progress(std::chrono::steady_clock::time_point now) {
-    JobProgress p;
-    p.step = last_.step;
-    p.total_steps = last_.total_steps;
-    p.simulated_time_s = last_.time;
-    p.end_time_s = last_.end_time;
-    p.particle_steps_per_s = last_.particle_steps_per_second;
-    channel_.progress(p);
-    last_write_ = now;
-    progress_written_ = true;
-    flushed_ = true;
-  }
-
-  JobChannel& channel_;
-  EarlierRuns earlier_;
-  sim::Progress last_;
-  bool has_progress_ = false;
-  bool progress_written_ = false;
-  bool flushed_ = true;
-  std::chrono::steady_clock::time_point last_write_;
 };
 
 }  // namespace
@@ -360,29 +217,10 @@ void WorkerPool::work() {
   }
 }
 
-Result<fs::path> WorkerPool::start_state_of(const std::string& source, const std::string& owner) {
-  auto record = store_.get(owner, source);
-  if (!record.ok())
-    return Error{"start_state.job_id: job " + source + " is gone (" + record.error().to_string() +
-                 "), so this job has no start state"};
-  if (record->state != JobState::kSucceeded)
-    return Error{"start_state.job_id: job " + source + " ended " +
-                 std::string(job_state_name(record->state)) +
-                 (record->error.empty() ? std::string() : " (" + record->error + ")") +
-                 ", so it left no final state to start from"};
-  auto dir = store_.job_dir(source);
-  if (!dir.ok()) return Error{"start_state.job_id: " + dir.error().to_string()};
-  std::error_code ec;
-  const fs::path checkpoint = *dir / kCheckpointName;
-  if (!fs::exists(checkpoint, ec))
-    return Error{"start_state.job_id: job " + source + " has no " + checkpoint.string()};
-  return checkpoint;
-}
-
 void WorkerPool::run_job(const JobRecord& job) {
   const std::string& id = job.id;
   auto dir = store_.job_dir(id);
-  JobChannel channel(store_, hub_, id, dir.ok() ? *dir / kLogName : fs::path{});
+  JobChannel channel(store_, hub_, id, dir.ok() ? *dir / kJobLogName : fs::path{});
   const auto finish = [&](JobState to, const std::string& message) {
     // A failure is the operator's business too: the server log names the job and the reason,
     // and a full disk (the engine's "No space left on device", the store's "is full") says so.
@@ -405,7 +243,7 @@ void WorkerPool::run_job(const JobRecord& job) {
   const bool resumed = job.attempts > 1;
   const std::string attempt = "attempt " + std::to_string(job.attempts);
   std::error_code ec;
-  const fs::path checkpoint = dir.ok() ? *dir / kCheckpointName : fs::path{};
+  const fs::path checkpoint = dir.ok() ? *dir / kJobCheckpointName : fs::path{};
   const bool restart = dir.ok() && fs::exists(checkpoint, ec);
   if (resumed) channel.state(JobState::kRunning, JobState::kQueued, "requeued after a restart");
   channel.state(JobState::kQueued, JobState::kRunning,
@@ -417,35 +255,14 @@ void WorkerPool::run_job(const JobRecord& job) {
     return;
   }
 
-  auto spec = casefile::parse_case(job.case_json, casefile::CaseFormat::kJson, "case_json");
-  if (!spec.ok()) {
-    write_file(*dir / kCaseName, job.case_json);
-    finish(JobState::kFailed, spec.error().to_string());
+  auto prepared = prepare_job(store_, job, options_.checkpoint_interval_override);
+  if (!prepared.ok()) {
+    finish(JobState::kFailed, prepared.error().message);
     return;
   }
-  auto params = casefile::to_params(*spec, *dir);
-  if (!params.ok()) {
-    write_file(*dir / kCaseName, job.case_json);
-    finish(JobState::kFailed, params.error().to_string());
-    return;
-  }
-  if (options_.checkpoint_interval_override)
-    params->output.checkpoint_interval = *options_.checkpoint_interval_override;
-  const std::string case_json = casefile::case_to_json(*spec);
-  if (!write_file(*dir / kCaseName, case_json))
-    channel.log("warning: " + (*dir / kCaseName).string() + " could not be written");
-
-  // The start state is resolved before the job registers for cancels: a job without one
-  // fails here and has nothing to unregister.
-  std::optional<fs::path> start_state;
-  if (!restart && !params->start_state.job_id.empty()) {
-    auto from = start_state_of(params->start_state.job_id, job.owner);
-    if (!from.ok()) {
-      finish(JobState::kFailed, from.error().message);
-      return;
-    }
-    start_state = *from;
-  }
+  if (!prepared->case_written)
+    channel.log("warning: " + (*dir / kJobCaseName).string() + " could not be written");
+  const params::CaseParams& params = prepared->params;
 
   std::stop_token token;
   {
@@ -462,20 +279,18 @@ void WorkerPool::run_job(const JobRecord& job) {
     cancels_.request_stop(id);
   });
 
-  const EarlierRuns earlier = resumed ? scan_events(store_, id) : EarlierRuns{};
+  const EarlierRuns earlier = resumed ? scan_earlier_runs(store_, id) : EarlierRuns{};
   JobObserver observer(channel, earlier);
   sim::RunOptions run_options;
   run_options.output_dir = *dir;
   run_options.threads = threads_per_job_;
-  run_options.restart_from = restart ? checkpoint : fs::path{};
-  run_options.case_json = case_json;
-  if (start_state) {
-    run_options.start_state = *start_state;
-    run_options.start_state_source = "job " + params->start_state.job_id;
-  }
+  run_options.restart_from = prepared->restart_from.value_or(fs::path{});
+  run_options.case_json = prepared->case_json;
+  run_options.start_state = prepared->start_state.value_or(fs::path{});
+  run_options.start_state_source = prepared->start_state_source;
   channel.log("running on " + std::to_string(threads_per_job_) + " engine thread" +
               (threads_per_job_ == 1 ? "" : "s"));
-  auto summary = sim::run(*params, run_options, observer, token);
+  auto summary = sim::run(params, run_options, observer, token);
   observer.flush();
   {
     std::lock_guard lock(mutex_);
@@ -499,7 +314,7 @@ void WorkerPool::run_job(const JobRecord& job) {
   if (summary->status == sim::RunStatus::kCompleted) {
     if (summary->wall_seconds > 0.0 && summary->particle_steps > 0)
       record_throughput(static_cast<double>(summary->particle_steps) / summary->wall_seconds);
-    if (!restart && options_.on_completed) options_.on_completed(*params, *summary);
+    if (!restart && options_.on_completed) options_.on_completed(params, *summary);
     finish(JobState::kSucceeded, "finished at " + where);
     return;
   }

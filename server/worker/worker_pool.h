@@ -85,8 +85,6 @@ class WorkerPool {
  private:
   void work();
   void run_job(const JobRecord& job);
-  /// The final checkpoint of the owner's SUCCEEDED job `source`, or why there is none.
-  Result<std::filesystem::path> start_state_of(const std::string& source, const std::string& owner);
   void record_throughput(double particle_steps_per_second);
 
   JobStore& store_;

@@ -17,14 +17,16 @@ def free_port() -> int:
 
 class ServerProcess:
     """A running hotbed-server started with `args` beyond --listen and --data; `client` talks
-    to it, with `token` when given; its log goes to the file `log` when given."""
+    to it, with `token` when given; its log goes to the file `log` when given (appended to).
+    `address` reuses a listen address (a restart); `env` replaces the environment."""
 
-    def __init__(self, binary, data_dir, *args, token=None, log=None, timeout_s=30.0):
-        self.address = f"127.0.0.1:{free_port()}"
-        self.log = open(log, "wb") if log else subprocess.DEVNULL
+    def __init__(self, binary, data_dir, *args, token=None, log=None, timeout_s=30.0,
+                 address=None, env=None):
+        self.address = address or f"127.0.0.1:{free_port()}"
+        self.log = open(log, "ab") if log else subprocess.DEVNULL
         self.proc = subprocess.Popen(
             [binary, "--listen", self.address, "--data", data_dir, *args],
-            stdout=self.log, stderr=subprocess.STDOUT)
+            stdout=self.log, stderr=subprocess.STDOUT, env=env)
         deadline = time.time() + timeout_s
         # Wait for the port first: a gRPC channel that finds it closed backs off for seconds.
         while self.proc.poll() is None and time.time() < deadline:

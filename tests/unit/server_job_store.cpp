@@ -92,15 +92,15 @@ TEST_F(JobStoreTest, OpensTheDatabaseInWalModeWithItsSchemaVersion) {
   EXPECT_EQ(store_->data_dir(), dir_);
   auto version = store_->schema_version();
   ASSERT_TRUE(version.ok());
-  EXPECT_EQ(*version, 3);
+  EXPECT_EQ(*version, 4);
   SQLite::Database db(dir_ / "hotbed.db", SQLite::OPEN_READONLY);
   EXPECT_EQ(db.execAndGet("PRAGMA journal_mode").getString(), "wal");
-  EXPECT_EQ(db.execAndGet("SELECT MAX(version) FROM schema_version").getInt(), 3);
+  EXPECT_EQ(db.execAndGet("SELECT MAX(version) FROM schema_version").getInt(), 4);
   // Reopening is no migration.
   store_.reset();
   store_ = open_store();
-  EXPECT_EQ(*store_->schema_version(), 3);
-  EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM schema_version").getInt(), 3);
+  EXPECT_EQ(*store_->schema_version(), 4);
+  EXPECT_EQ(db.execAndGet("SELECT COUNT(*) FROM schema_version").getInt(), 4);
 }
 
 TEST_F(JobStoreTest, RefusesADatabaseFromANewerServer) {
@@ -660,6 +660,117 @@ TEST_F(JobStoreTest, OpenFailsWithAnErrorWhenTheDirectoryCannotBeMade) {
   EXPECT_EQ(s.error().code, ErrorCode::kInternal);
   EXPECT_TRUE(contains(s.error().message, "file")) << s.error().message;
   EXPECT_EQ(JobStore::open("").error().code, ErrorCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace hotbed::server
+
+namespace hotbed::server {
+namespace {
+
+// A job claimed the way an executor claims it (attempt 1), placed on a Slurm job.
+JobRecord claimed_and_placed(JobStore& store) {
+  auto claimed = store.next_queued();
+  EXPECT_TRUE(claimed.ok() && claimed->has_value());
+  const JobRecord job = **claimed;
+  EXPECT_TRUE(store.place(job.id, "4242", sha256_hex("secret")).ok());
+  return job;
+}
+
+std::vector<ReportedEvent> reported(int first, int count) {
+  std::vector<ReportedEvent> events;
+  for (int i = first; i < first + count; ++i) events.push_back({"log", "e" + std::to_string(i)});
+  return events;
+}
+
+TEST_F(JobStoreTest, ReportedEventsSentAgainAreStoredOnceAndInOrder) {
+  submit(spec("alice", 1));
+  const JobRecord job = claimed_and_placed(*store_);
+  auto first = store_->append_reported(job.id, 1, 1, reported(1, 3));
+  ASSERT_TRUE(first.ok()) << first.error().to_string();
+  EXPECT_EQ(first->acknowledged_seq, 3);
+  EXPECT_EQ(first->stored.size(), 3u);
+  // The reply was lost: the worker sends 2…5 again; only 4 and 5 are new.
+  auto again = store_->append_reported(job.id, 1, 2, reported(2, 4));
+  ASSERT_TRUE(again.ok()) << again.error().to_string();
+  EXPECT_EQ(again->acknowledged_seq, 5);
+  ASSERT_EQ(again->stored.size(), 2u);
+  EXPECT_EQ(again->stored[0].payload, "e4");
+  EXPECT_EQ(again->stored[0].seq, 4);
+  // Everything already stored: nothing new, the acknowledgement stands.
+  auto old = store_->append_reported(job.id, 1, 1, reported(1, 2));
+  ASSERT_TRUE(old.ok());
+  EXPECT_EQ(old->acknowledged_seq, 5);
+  EXPECT_TRUE(old->stored.empty());
+  auto events = store_->events(job.id, 1, 100);
+  ASSERT_TRUE(events.ok());
+  ASSERT_EQ(events->size(), 5u);
+  for (int i = 0; i < 5; ++i) EXPECT_EQ((*events)[i].payload, "e" + std::to_string(i + 1));
+}
+
+TEST_F(JobStoreTest, AReportedBatchThatWouldLeaveAGapIsRefused) {
+  submit(spec("alice", 1));
+  const JobRecord job = claimed_and_placed(*store_);
+  ASSERT_TRUE(store_->append_reported(job.id, 1, 1, reported(1, 2)).ok());
+  auto gap = store_->append_reported(job.id, 1, 4, reported(4, 1));
+  ASSERT_FALSE(gap.ok());
+  EXPECT_EQ(gap.error().code, ErrorCode::kFailedPrecondition);
+  EXPECT_TRUE(contains(gap.error().message, "send from 3")) << gap.error().message;
+  EXPECT_EQ(store_->events(job.id, 1, 100)->size(), 2u);
+}
+
+TEST_F(JobStoreTest, AWorkerOfAnEarlierAttemptOrOfAnEndedJobIsRefused) {
+  submit(spec("alice", 1));
+  const JobRecord job = claimed_and_placed(*store_);
+  ASSERT_TRUE(store_->append_reported(job.id, 1, 1, reported(1, 2)).ok());
+  // Lost, requeued and claimed again: attempt 2 numbers its events from 1 anew.
+  auto requeued = store_->requeue(job.id, "requeued: the Slurm job ended");
+  ASSERT_TRUE(requeued.ok()) << requeued.error().to_string();
+  EXPECT_EQ(requeued->state, S::kQueued);
+  EXPECT_EQ(requeued->message, "requeued: the Slurm job ended");
+  auto again = store_->next_queued();
+  ASSERT_TRUE(again.ok() && again->has_value());
+  EXPECT_EQ((*again)->attempts, 2);
+  EXPECT_TRUE((*again)->placement.executor_job_id.empty()) << "a new attempt has no placement";
+  auto stale = store_->append_reported(job.id, 1, 3, reported(3, 1));
+  ASSERT_FALSE(stale.ok());
+  EXPECT_EQ(stale.error().code, ErrorCode::kFailedPrecondition);
+  auto fresh = store_->append_reported(job.id, 2, 1, reported(10, 1));
+  ASSERT_TRUE(fresh.ok()) << fresh.error().to_string();
+  EXPECT_EQ(fresh->acknowledged_seq, 1);
+  EXPECT_EQ(fresh->stored.at(0).seq, 3) << "the job's own numbering goes on";
+  ASSERT_TRUE(store_->transition(job.id, S::kRunning, S::kSucceeded, "done").ok());
+  auto late = store_->append_reported(job.id, 2, 2, reported(11, 1));
+  ASSERT_FALSE(late.ok());
+  EXPECT_EQ(late.error().code, ErrorCode::kFailedPrecondition);
+  auto not_running = store_->requeue(job.id, "x");
+  ASSERT_FALSE(not_running.ok());
+  EXPECT_EQ(not_running.error().code, ErrorCode::kFailedPrecondition);
+}
+
+TEST_F(JobStoreTest, APlacementIsReadBackWithTheJobAndItsWorkerCredentials) {
+  submit(spec("alice", 1));
+  const JobRecord job = claimed_and_placed(*store_);
+  ASSERT_TRUE(store_->set_node(job.id, "node07").ok());
+  auto record = store_->get("alice", job.id);
+  ASSERT_TRUE(record.ok());
+  EXPECT_EQ(record->placement.executor_job_id, "4242");
+  EXPECT_EQ(record->placement.node, "node07");
+  auto credentials = store_->worker_credentials(job.id);
+  ASSERT_TRUE(credentials.ok());
+  EXPECT_EQ(credentials->token_sha256, sha256_hex("secret"));
+  EXPECT_EQ(credentials->attempt, 1);
+  EXPECT_EQ(credentials->state, S::kRunning);
+  auto running = store_->running_jobs();
+  ASSERT_TRUE(running.ok());
+  ASSERT_EQ(running->size(), 1u);
+  EXPECT_EQ(running->front().placement.executor_job_id, "4242");
+  auto anyone = store_->find(job.id);
+  ASSERT_TRUE(anyone.ok());
+  EXPECT_EQ(anyone->owner, "alice");
+  EXPECT_EQ(store_->place(job.id, "", "x").error().code, ErrorCode::kInvalidArgument);
+  ASSERT_TRUE(store_->transition(job.id, S::kRunning, S::kFailed, "x").ok());
+  EXPECT_EQ(store_->place(job.id, "1", "x").error().code, ErrorCode::kFailedPrecondition);
 }
 
 }  // namespace
