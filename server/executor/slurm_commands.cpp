@@ -8,9 +8,10 @@ namespace hotbed::server {
 namespace {
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' ||
-                        s.back() == '\n'))
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+    s.remove_prefix(1);
+  while (!s.empty() &&
+         (s.back() == ' ' || s.back() == '\t' || s.back() == '\r' || s.back() == '\n'))
     s.remove_suffix(1);
   return s;
 }
@@ -67,17 +68,14 @@ std::string batch_script(const SlurmOptions& options, const WorkerLaunch& launch
 
 std::vector<std::string> sbatch_command(const SlurmOptions& options, const WorkerLaunch& launch,
                                         const std::filesystem::path& script) {
-  std::vector<std::string> c = {options.sbatch,
-                                "--parsable",
-                                "--job-name=" + slurm_job_name(launch.job_id),
-                                "--chdir=" + launch.job_dir.string(),
-                                "--output=" + (launch.job_dir / "slurm-%j.out").string(),
-                                "--nodes=1",
-                                "--ntasks=1",
-                                "--cpus-per-task=" + std::to_string(options.threads_per_job),
-                                "--signal=B:USR1@" + std::to_string(options.signal_lead_s),
-                                // hotbed decides what follows a lost job, from its checkpoint.
-                                "--no-requeue"};
+  std::vector<std::string> c = {
+      options.sbatch, "--parsable", "--job-name=" + slurm_job_name(launch.job_id),
+      "--chdir=" + launch.job_dir.string(),
+      "--output=" + (launch.job_dir / "slurm-%j.out").string(), "--nodes=1", "--ntasks=1",
+      "--cpus-per-task=" + std::to_string(options.threads_per_job),
+      "--signal=B:USR1@" + std::to_string(options.signal_lead_s),
+      // hotbed decides what follows a lost job, from its checkpoint.
+      "--no-requeue"};
   if (!options.partition.empty()) c.push_back("--partition=" + options.partition);
   if (!options.account.empty()) c.push_back("--account=" + options.account);
   if (!options.time_limit.empty()) c.push_back("--time=" + options.time_limit);
@@ -130,15 +128,15 @@ std::vector<QueueEntry> parse_squeue(std::string_view out) {
     // squeue shows "(null)" or "n/a" for the node of a job that has none.
     std::string node(fields[2]);
     if (node == "(null)" || node == "n/a") node.clear();
-    entries.push_back({std::string(fields[0]), std::string(fields[1]), node,
-                       std::string(fields[3])});
+    entries.push_back(
+        {std::string(fields[0]), std::string(fields[1]), node, std::string(fields[3])});
   }
   return entries;
 }
 
 bool slurm_state_ended(std::string_view state) {
   constexpr std::array<std::string_view, 11> kEnded = {
-      "COMPLETED", "FAILED",        "CANCELLED",    "TIMEOUT", "NODE_FAIL", "PREEMPTED",
+      "COMPLETED", "FAILED",        "CANCELLED",    "TIMEOUT",  "NODE_FAIL", "PREEMPTED",
       "BOOT_FAIL", "OUT_OF_MEMORY", "SPECIAL_EXIT", "DEADLINE", "REVOKED"};
   for (std::string_view e : kEnded)
     if (state == e) return true;

@@ -82,8 +82,8 @@ Status SlurmExecutor::recover() {
   auto running = store_.running_jobs();
   if (!running) return Error{running.error().to_string()};
   const CommandResult listing = slurm(squeue_command(options_));
-  const std::vector<QueueEntry> queue = listing.ok() ? parse_squeue(listing.out)
-                                                     : std::vector<QueueEntry>{};
+  const std::vector<QueueEntry> queue =
+      listing.ok() ? parse_squeue(listing.out) : std::vector<QueueEntry>{};
   for (const JobRecord& job : *running) {
     if (!job.placement.executor_job_id.empty()) {
       track(job, job.placement.executor_job_id);
@@ -134,18 +134,6 @@ void SlurmExecutor::stop() {
   if (thread_.joinable()) thread_.join();
   // Only this thread is left: what the loop tracked is let go; Slurm keeps the jobs.
   while (!tracked_.empty()) forget(tracked_.begin()->first);
-}
-
-double SlurmExecutor::throughput() const {
-  std::lock_guard lock(mutex_);
-  return throughput_;
-}
-
-void SlurmExecutor::record_throughput(double particle_steps_per_second) {
-  std::lock_guard lock(mutex_);
-  throughput_ = throughput_ == 0.0 ? particle_steps_per_second
-                                   : kThroughputWeight * particle_steps_per_second +
-                                         (1.0 - kThroughputWeight) * throughput_;
 }
 
 void SlurmExecutor::loop() {
@@ -209,8 +197,7 @@ void SlurmExecutor::launch(const JobRecord& job) {
     launch.skip_frames_through = earlier.last_frame_step;
     launch.earlier_wall_seconds = earlier.wall_seconds;
   }
-  const fs::path script =
-      prepared->dir / ("slurm-attempt-" + std::to_string(job.attempts) + ".sh");
+  const fs::path script = prepared->dir / ("slurm-attempt-" + std::to_string(job.attempts) + ".sh");
   if (!write_private(launch.token_file, token + "\n", 0600) ||
       !write_private(script, batch_script(options_, launch), 0700))
     return fail("the worker token and batch script could not be written to " +
@@ -282,8 +269,8 @@ void SlurmExecutor::send_cancels() {
     if (it == tracked_.end() || it->second.cancel_sent) continue;
     const CommandResult r = slurm(scancel_command(options_, it->second.slurm_id));
     if (!r.ok()) {
-      spdlog::warn("event=scancel_failed job={} slurm_job={} error=\"{}\"", id,
-                   it->second.slurm_id, r.describe("scancel"));
+      spdlog::warn("event=scancel_failed job={} slurm_job={} error=\"{}\"", id, it->second.slurm_id,
+                   r.describe("scancel"));
       std::lock_guard lock(mutex_);
       cancel_asked_.insert(id);  // tried again at the next poll
       continue;

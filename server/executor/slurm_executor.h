@@ -25,12 +25,13 @@
 #include <string>
 #include <thread>
 
-#include "server/executor/executor.h"
 #include "server/executor/command.h"
+#include "server/executor/executor.h"
 #include "server/executor/slurm_commands.h"
 #include "server/queue/cancel_registry.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
+#include "server/worker/throughput_average.h"
 
 namespace hotbed::server {
 
@@ -38,8 +39,6 @@ class SlurmExecutor final : public Executor {
  public:
   /// How long one sbatch, squeue or scancel may take.
   static constexpr auto kCommandLimit = std::chrono::seconds(30);
-  /// The weight of the newest job in the measured throughput's exponential average.
-  static constexpr double kThroughputWeight = 0.3;
 
   SlurmExecutor(JobStore& store, StreamHub& hub, CancelRegistry& cancels, SlurmOptions options);
   ~SlurmExecutor() override;
@@ -52,7 +51,7 @@ class SlurmExecutor final : public Executor {
   void notify() override;
   /// Stops talking to Slurm; the Slurm jobs run on, to be reattached at the next start.
   void stop() override;
-  double throughput() const override;
+  double throughput() const override { return throughput_.value(); }
   std::optional<double> wall_estimate(const params::CaseParams&, std::int64_t) const override {
     return std::nullopt;
   }
@@ -62,7 +61,9 @@ class SlurmExecutor final : public Executor {
   void set_report_address(std::string address) { options_.report_address = std::move(address); }
 
   /// A worker's SUCCEEDED attempt ran at this throughput [particle-steps/s].
-  void record_throughput(double particle_steps_per_second);
+  void record_throughput(double particle_steps_per_second) {
+    throughput_.add(particle_steps_per_second);
+  }
 
  private:
   struct Tracked {
@@ -99,7 +100,7 @@ class SlurmExecutor final : public Executor {
   bool woken_ = false;
   bool stopping_ = false;
   std::set<std::string> cancel_asked_;  ///< set by the cancel callbacks, taken by the loop
-  double throughput_ = 0.0;
+  ThroughputAverage throughput_;
   std::thread thread_;
 };
 

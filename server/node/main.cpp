@@ -142,8 +142,8 @@ int work(const Flags& flags, StopSignals& signals) {
   }
 
   JobLogFile log(dir / kJobLogName);
-  ReportTarget target{flags.server, credentials, flags.job_id, flags.attempt, trimmed(*token),
-                      node_name()};
+  ReportTarget target{flags.server,  credentials,     flags.job_id,
+                      flags.attempt, trimmed(*token), node_name()};
   ReportClient client(target, log, [&signals] { signals.source().request_stop(); });
   const auto deliver_within = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(flags.deliver_timeout_s));
@@ -187,13 +187,12 @@ int work(const Flags& flags, StopSignals& signals) {
   const bool completed = summary->status == sim::RunStatus::kCompleted;
   const std::string signal = signals.received();
   const bool recorded =
-      completed
-          ? client.finish(hotbed::v1::WORKER_OUTCOME_SUCCEEDED, "finished at " + where,
-                          summary->wall_seconds, summary->particle_steps, deliver_within)
-          : client.finish(hotbed::v1::WORKER_OUTCOME_STOPPED,
-                          (signal.empty() ? "asked to stop" : signal) + " at " + where +
-                              ", checkpoint written",
-                          0.0, 0, deliver_within);
+      completed ? client.finish(hotbed::v1::WORKER_OUTCOME_SUCCEEDED, "finished at " + where,
+                                summary->wall_seconds, summary->particle_steps, deliver_within)
+                : client.finish(hotbed::v1::WORKER_OUTCOME_STOPPED,
+                                (signal.empty() ? "asked to stop" : signal) + " at " + where +
+                                    ", checkpoint written",
+                                0.0, 0, deliver_within);
   if (!recorded)
     std::fprintf(stderr, "hotbed-worker: the server at %s was not told the outcome in %g s\n",
                  flags.server.c_str(), flags.deliver_timeout_s);

@@ -111,7 +111,8 @@ bool ReportClient::send_once(std::unique_lock<std::mutex>& lock) {
   std::optional<v1::JobProgress> sent_progress = progress_;
   if (sent_progress) *request.mutable_progress() = *sent_progress;
   // The outcome goes with the last batch: the server records it only after the events.
-  const bool with_outcome = outcome_ && !outcome_recorded_ && n == static_cast<int>(unacked_.size());
+  const bool with_outcome =
+      outcome_ && !outcome_recorded_ && n == static_cast<int>(unacked_.size());
   if (with_outcome) {
     request.set_outcome(outcome_->outcome());
     request.set_outcome_message(outcome_->outcome_message());
@@ -131,8 +132,8 @@ bool ReportClient::send_once(std::unique_lock<std::mutex>& lock) {
                        status.error_code() == grpc::StatusCode::FAILED_PRECONDITION;
   if (refused) {
     if (!superseded_)
-      log_.note(v1::LOG_LEVEL_ERROR, "the server refused this worker's report, which stops: " +
-                                         status.error_message());
+      log_.note(v1::LOG_LEVEL_ERROR,
+                "the server refused this worker's report, which stops: " + status.error_message());
     superseded_ = true;
   } else if (status.ok()) {
     while (!unacked_.empty() && unacked_.front().seq <= reply.acknowledged_seq())

@@ -50,9 +50,8 @@ grpc::Status JobReportService::Report(grpc::ServerContext*, const v1::ReportRequ
       sha256_hex(request->token()) != credentials->token_sha256)
     return denied("token: not the worker token of job " + id);
   if (request->attempt() != credentials->attempt)
-    return denied("attempt: job " + id + " is at attempt " +
-                  std::to_string(credentials->attempt) + "; attempt " +
-                  std::to_string(request->attempt()) + " is over, stop");
+    return denied("attempt: job " + id + " is at attempt " + std::to_string(credentials->attempt) +
+                  "; attempt " + std::to_string(request->attempt()) + " is over, stop");
 
   auto job = store_.find(id);
   if (!job) return from_store(job.error());
@@ -110,8 +109,7 @@ grpc::Status JobReportService::record_outcome(const v1::ReportRequest& request,
   StoreResult<JobRecord> done = *job;
   switch (request.outcome()) {
     case v1::WORKER_OUTCOME_SUCCEEDED:
-      done = record_transition(store_, hub_, id, JobState::kRunning, JobState::kSucceeded,
-                               message);
+      done = record_transition(store_, hub_, id, JobState::kRunning, JobState::kSucceeded, message);
       if (done && on_succeeded_ && request.wall_seconds() > 0.0 && request.particle_steps() > 0)
         on_succeeded_(static_cast<double>(request.particle_steps()) / request.wall_seconds());
       break;

@@ -291,6 +291,17 @@ struct JobStore::Impl {
     return r;
   }
 
+  // RUNNING job `id`, or NOT_FOUND, or FAILED_PRECONDITION "job … is S; only a RUNNING job
+  // <does>" for a job in any other state.
+  StoreResult<JobRecord> find_running(const std::string& id, std::string_view does) {
+    auto job = find(id);
+    if (!job) return not_found(id);
+    if (job->state != JobState::kRunning)
+      return precondition("job " + id + " is " + state_text(job->state) + "; only a RUNNING job " +
+                          std::string(does));
+    return *job;
+  }
+
   // Sets the state with the bookkeeping each target state needs; the caller checked legality.
   void set_state(const std::string& id, JobState to, const std::string& message) {
     SQLite::Statement q(db, R"sql(
@@ -699,12 +710,7 @@ StoreStatus JobStore::update_progress(const std::string& id, const JobProgress& 
     }
     if (!errors.empty()) return invalid(std::move(errors));
     SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
-    auto job = impl_->find(id);
-    if (!job) return not_found(id);
-    if (job->state != JobState::kRunning) {
-      return precondition("job " + id + " is " + state_text(job->state) +
-                          "; only a RUNNING job reports progress");
-    }
+    if (auto job = impl_->find_running(id, "reports progress"); !job) return job.error();
     SQLite::Statement q(impl_->db,
                         "UPDATE jobs SET step = ?, total_steps = ?, simulated_time_s = ?, "
                         "end_time_s = ?, particle_steps_per_s = ? WHERE id = ?");
@@ -873,12 +879,7 @@ StoreResult<JobRecord> JobStore::requeue(const std::string& id, const std::strin
         check_job_id(errors, id);
         if (!errors.empty()) return invalid(std::move(errors));
         SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
-        auto job = impl_->find(id);
-        if (!job) return not_found(id);
-        if (job->state != JobState::kRunning) {
-          return precondition("job " + id + " is " + state_text(job->state) +
-                              ", not RUNNING; only a RUNNING job goes back to the queue");
-        }
+        if (auto job = impl_->find_running(id, "goes back to the queue"); !job) return job;
         impl_->set_state(id, JobState::kQueued, message);
         txn.commit();
         return *impl_->find(id);
@@ -898,12 +899,7 @@ StoreStatus JobStore::place(const std::string& id, const std::string& executor_j
         check_length(errors, "executor_job_id", executor_job_id);
         if (!errors.empty()) return invalid(std::move(errors));
         SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
-        auto job = impl_->find(id);
-        if (!job) return not_found(id);
-        if (job->state != JobState::kRunning) {
-          return precondition("job " + id + " is " + state_text(job->state) +
-                              "; only a RUNNING job is placed");
-        }
+        if (auto job = impl_->find_running(id, "is placed"); !job) return job.error();
         SQLite::Statement q(impl_->db,
                             "UPDATE jobs SET executor_job_id = ?, worker_token_sha256 = ? "
                             "WHERE id = ?");

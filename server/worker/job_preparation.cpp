@@ -46,8 +46,7 @@ Result<fs::path> start_state_of(JobStore& store, const std::string& source,
 Result<PreparedJob> prepare_job(JobStore& store, const JobRecord& job,
                                 std::optional<double> checkpoint_interval_override) {
   auto dir = store.job_dir(job.id);
-  if (!dir.ok())
-    return Error{"the job directory is not available: " + dir.error().to_string()};
+  if (!dir.ok()) return Error{"the job directory is not available: " + dir.error().to_string()};
   PreparedJob prepared;
   prepared.dir = *dir;
   // A case that cannot be read is still written out, for whoever looks into the failure.

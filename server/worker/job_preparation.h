@@ -23,7 +23,7 @@ inline constexpr const char* kJobLogName = "log.txt";
 struct PreparedJob {
   std::filesystem::path dir;  ///< DIR/jobs/<id>/
   params::CaseParams params;
-  std::string case_json;  ///< canonical, as written to case.json
+  std::string case_json;      ///< canonical, as written to case.json
   bool case_written = false;  ///< case.json holds it (a worker on another node reads it there)
   /// DIR/jobs/<id>/checkpoint.h5 when an earlier attempt left one: the run resumes from it.
   std::optional<std::filesystem::path> restart_from;

@@ -170,18 +170,6 @@ int WorkerPool::busy() const {
   return static_cast<int>(active_.size());
 }
 
-double WorkerPool::particle_steps_per_second() const {
-  std::lock_guard lock(mutex_);
-  return throughput_;
-}
-
-void WorkerPool::record_throughput(double particle_steps_per_second) {
-  std::lock_guard lock(mutex_);
-  throughput_ = throughput_ == 0.0 ? particle_steps_per_second
-                                   : kThroughputWeight * particle_steps_per_second +
-                                         (1.0 - kThroughputWeight) * throughput_;
-}
-
 void WorkerPool::work() {
   for (;;) {
     std::uint64_t seen = 0;
@@ -313,7 +301,7 @@ void WorkerPool::run_job(const JobRecord& job) {
   }
   if (summary->status == sim::RunStatus::kCompleted) {
     if (summary->wall_seconds > 0.0 && summary->particle_steps > 0)
-      record_throughput(static_cast<double>(summary->particle_steps) / summary->wall_seconds);
+      throughput_.add(static_cast<double>(summary->particle_steps) / summary->wall_seconds);
     if (!restart && options_.on_completed) options_.on_completed(params, *summary);
     finish(JobState::kSucceeded, "finished at " + where);
     return;

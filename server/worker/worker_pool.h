@@ -29,6 +29,7 @@
 #include "server/queue/cancel_registry.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
+#include "server/worker/throughput_average.h"
 
 namespace hotbed::server {
 
@@ -48,9 +49,6 @@ struct WorkerOptions {
 /// max_concurrent worker threads sharing one JobStore, StreamHub and CancelRegistry. Thread-safe.
 class WorkerPool {
  public:
-  /// The weight of the newest job in the measured throughput's exponential average.
-  static constexpr double kThroughputWeight = 0.3;
-
   WorkerPool(JobStore& store, StreamHub& hub, CancelRegistry& cancels, WorkerOptions options);
   /// stop(true) if still running.
   ~WorkerPool();
@@ -79,13 +77,12 @@ class WorkerPool {
   /// Jobs being run now.
   int busy() const;
   /// Measured throughput [particle-steps/s]: exponential average over the runs that finished
-  /// here (kThroughputWeight for the newest); 0 until one has.
-  double particle_steps_per_second() const;
+  /// here (throughput_average.h); 0 until one has.
+  double particle_steps_per_second() const { return throughput_.value(); }
 
  private:
   void work();
   void run_job(const JobRecord& job);
-  void record_throughput(double particle_steps_per_second);
 
   JobStore& store_;
   StreamHub& hub_;
@@ -103,7 +100,7 @@ class WorkerPool {
   bool stopping_ = false;
   bool draining_ = false;
   std::set<std::string> active_;  ///< ids of the jobs being run now
-  double throughput_ = 0.0;
+  ThroughputAverage throughput_;
   std::vector<std::thread> threads_;
 };
 

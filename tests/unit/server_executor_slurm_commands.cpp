@@ -51,8 +51,8 @@ TEST(SlurmCommands, TheBatchScriptExecsTheWorkerWithTheAttemptsFlags) {
   // exec: the worker is the batch step's process, so Slurm's signals reach it.
   EXPECT_NE(script.find("exec '/opt/hotbed/bin/hotbed-worker'"), std::string::npos) << script;
   for (const char* part :
-       {"--server 'login1:50051'", "--job 'j-00c0ffee12345678'", "--attempt '2'",
-        "--threads '4'", "--token-file '/shared/hotbed/jobs/j-00c0ffee12345678/worker.token'",
+       {"--server 'login1:50051'", "--job 'j-00c0ffee12345678'", "--attempt '2'", "--threads '4'",
+        "--token-file '/shared/hotbed/jobs/j-00c0ffee12345678/worker.token'",
         "--skip-frames-through '4000'", "--earlier-wall-seconds '12.5'"})
     EXPECT_NE(script.find(part), std::string::npos) << part << "\n" << script;
   EXPECT_EQ(script.find("--start-state"), std::string::npos) << "none given";
@@ -69,11 +69,10 @@ TEST(SlurmCommands, SbatchAsksForOneTaskTheCoresTheSignalAndNoSlurmRequeue) {
   const auto args = sbatch_command(o, launch(), "/shared/job.sh");
   EXPECT_EQ(args.front(), "sbatch");
   EXPECT_EQ(args.back(), "/shared/job.sh");
-  for (const char* arg :
-       {"--parsable", "--job-name=hotbed-j-00c0ffee12345678", "--ntasks=1", "--nodes=1",
-        "--cpus-per-task=4", "--signal=B:USR1@90", "--no-requeue", "--partition=cpu",
-        "--account=bedlab", "--time=2:00:00", "--qos=long",
-        "--output=/shared/hotbed/jobs/j-00c0ffee12345678/slurm-%j.out"})
+  for (const char* arg : {"--parsable", "--job-name=hotbed-j-00c0ffee12345678", "--ntasks=1",
+                          "--nodes=1", "--cpus-per-task=4", "--signal=B:USR1@90", "--no-requeue",
+                          "--partition=cpu", "--account=bedlab", "--time=2:00:00", "--qos=long",
+                          "--output=/shared/hotbed/jobs/j-00c0ffee12345678/slurm-%j.out"})
     EXPECT_TRUE(has(args, arg)) << arg;
   const auto plain = sbatch_command(options(), launch(), "/shared/job.sh");
   for (const auto& a : plain) {
@@ -116,8 +115,7 @@ TEST(SlurmCommands, WhichStatesHaveEnded) {
   for (const char* s : {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "NODE_FAIL", "PREEMPTED",
                         "OUT_OF_MEMORY", "BOOT_FAIL"})
     EXPECT_TRUE(slurm_state_ended(s)) << s;
-  for (const char* s : {"PENDING", "RUNNING", "CONFIGURING", "COMPLETING", "SUSPENDED",
-                        "REQUEUED"})
+  for (const char* s : {"PENDING", "RUNNING", "CONFIGURING", "COMPLETING", "SUSPENDED", "REQUEUED"})
     EXPECT_FALSE(slurm_state_ended(s)) << s;
   EXPECT_TRUE(is_transient_slurm_error(
       "sbatch: error: Batch job submission failed: Unable to contact slurm controller (connect "
@@ -127,8 +125,8 @@ TEST(SlurmCommands, WhichStatesHaveEnded) {
 }
 
 TEST(Command, ExitCodeOutputAndErrorsAreKeptApart) {
-  const auto r = run_command({"sh", "-c", "echo out; echo err >&2; exit 3"},
-                             std::chrono::seconds(10));
+  const auto r =
+      run_command({"sh", "-c", "echo out; echo err >&2; exit 3"}, std::chrono::seconds(10));
   EXPECT_TRUE(r.started);
   EXPECT_FALSE(r.timed_out);
   EXPECT_EQ(r.exit_code, 3);

@@ -27,9 +27,8 @@ class JobReportsTest : public ::testing::Test {
     auto opened = JobStore::open(root_ / "data");
     ASSERT_TRUE(opened.ok());
     store_ = std::move(*opened);
-    service_ = std::make_unique<JobReportService>(*store_, hub_, [this](double t) {
-      throughput_ = t;
-    });
+    service_ =
+        std::make_unique<JobReportService>(*store_, hub_, [this](double t) { throughput_ = t; });
     auto job = store_->submit(SubmitSpec{"", "alice", "job", {}, R"({"name": "x"})", {}});
     ASSERT_TRUE(job.ok());
     id_ = job->id;
