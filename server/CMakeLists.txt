@@ -34,10 +34,34 @@ file(GLOB server_executor_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(hotbed_server_executor STATIC ${server_executor_sources})
 target_link_libraries(hotbed_server_executor PUBLIC hotbed_server_worker spdlog::spdlog)
 
+# hotbed_server_metrics: Prometheus metrics (prometheus-cpp) and the gRPC interceptor that counts.
+find_package(prometheus-cpp CONFIG REQUIRED)
+file(GLOB server_metrics_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp)
+add_library(hotbed_server_metrics STATIC ${server_metrics_sources})
+target_link_libraries(hotbed_server_metrics PUBLIC hotbed_server_events prometheus-cpp::core
+                      gRPC::grpc++)
+
+# hotbed_server_dashboard: the HTTP listener (cpp-httplib; Debian builds it as a library with
+# no CMake package, so it is found by name), its page
+# and the vendored uPlot compiled in (dashboard/embed_web_assets.cmake), and /metrics.
+file(GLOB_RECURSE dashboard_web_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/web/*)
+set(dashboard_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/dashboard/web_assets.cpp)
+add_custom_command(
+  OUTPUT ${dashboard_assets_cpp}
+  COMMAND ${CMAKE_COMMAND} -DWEB_DIR=${CMAKE_CURRENT_SOURCE_DIR}/dashboard/web
+          -DOUT=${dashboard_assets_cpp} -P ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/embed_web_assets.cmake
+  DEPENDS ${dashboard_web_files} ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/embed_web_assets.cmake
+  COMMENT "Embedding the dashboard's web files")
+file(GLOB server_dashboard_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/*.cpp)
+add_library(hotbed_server_dashboard STATIC ${server_dashboard_sources} ${dashboard_assets_cpp})
+find_library(CPP_HTTPLIB cpp-httplib REQUIRED)
+target_link_libraries(hotbed_server_dashboard PUBLIC hotbed_server_service hotbed_server_metrics
+                      ${CPP_HTTPLIB})
+
 # hotbed-server: the service, health checking, reflection and the executors.
 add_executable(hotbed-server ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(hotbed-server PRIVATE hotbed_server_service)
-target_link_libraries(hotbed-server PRIVATE hotbed_server_executor)
+target_link_libraries(hotbed-server PRIVATE hotbed_server_executor hotbed_server_dashboard)
 install(TARGETS hotbed-server RUNTIME DESTINATION bin)
 
 # hotbed-worker: one attempt of a job on a cluster node, reporting to hotbed-server.

@@ -22,8 +22,11 @@
 #include <string>
 
 #include "hotbed/io/hdf5_file.h"
+#include "server/dashboard/dashboard_server.h"
 #include "server/executor/local_executor.h"
 #include "server/executor/slurm_executor.h"
+#include "server/metrics/rpc_metrics_interceptor.h"
+#include "server/metrics/server_metrics.h"
 #include "server/queue/cancel_registry.h"
 #include "server/service/auth.h"
 #include "server/service/job_report_service.h"
@@ -50,6 +53,7 @@ struct Flags {
   CaseLimits limits;
   double heartbeat_s = 10.0;
   double shutdown_grace_s = 10.0;
+  std::string http;  // the dashboard's HOST:PORT; empty: none
   std::string executor = "local";
   SlurmOptions slurm;
   double slurm_poll_s = 2.0;
@@ -114,6 +118,11 @@ int serve(const Flags& flags) {
         "--tls-cert and --tls-key off loopback\"",
         flags.listen);
   }
+  if (!flags.http.empty() && !is_loopback_address(flags.http) && flags.tokens.empty()) {
+    spdlog::error("event=refused http={} msg=\"a non-loopback --http address needs --tokens FILE\"",
+                  flags.http);
+    return 2;
+  }
   if (flags.tls_cert.empty() != flags.tls_key.empty()) {
     spdlog::error("event=refused msg=\"--tls-cert and --tls-key go together\"");
     return 2;
@@ -158,6 +167,10 @@ int serve(const Flags& flags) {
   grpc::ServerBuilder builder;
   int port = 0;
   builder.AddListeningPort(flags.listen, credentials, &port);
+  ServerMetrics metrics(store, hub);
+  std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> counting;
+  counting.push_back(std::make_unique<RpcMetricsInterceptorFactory>(metrics));
+  builder.experimental().SetInterceptorCreators(std::move(counting));
   JobReportService reports(store, hub, [slurm](double throughput) {
     if (slurm != nullptr) slurm->record_throughput(throughput);
   });
@@ -177,7 +190,9 @@ int serve(const Flags& flags) {
   options.wall_estimate = [runs](const params::CaseParams& p, std::int64_t particles) {
     return runs->wall_estimate(p, particles);
   };
+  DashboardServer dashboard(store, hub, auth, metrics);
   SimulationService service(store, hub, &cancels, std::move(auth), std::move(options));
+  metrics.count_watch_streams_with([&service] { return service.open_streams(); });
   builder.RegisterService(&service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) {
@@ -189,6 +204,17 @@ int serve(const Flags& flags) {
     slurm->set_report_address(flags.listen.substr(0, flags.listen.rfind(':')) + ":" +
                               std::to_string(port));
   executor->start();
+  if (!flags.http.empty()) {
+    auto http_port = dashboard.start(flags.http);
+    if (!http_port.ok()) {
+      spdlog::error("event=listen_failed error=\"{}\"", http_port.error().to_string());
+      server->Shutdown();
+      executor->stop();
+      return 1;
+    }
+    spdlog::info("event=dashboard url=http://{}:{}/", flags.http.substr(0, flags.http.rfind(':')),
+                 *http_port);
+  }
   if (auto* health = server->GetHealthCheckService()) {
     health->SetServingStatus(kServiceName, true);
     health->SetServingStatus("", true);
@@ -209,6 +235,7 @@ int serve(const Flags& flags) {
     health->SetServingStatus(kServiceName, false);
     health->SetServingStatus("", false);
   }
+  dashboard.stop();
   service.begin_shutdown();
   server->Shutdown(
       std::chrono::system_clock::now() +
@@ -275,6 +302,8 @@ int main(int argc, char** argv) {
                  "how long calls may finish at shutdown [s]")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--http", flags.http,
+                 "HOST:PORT of the dashboard and /metrics (e.g. 127.0.0.1:8080); off by default");
   app.add_option("--executor", flags.executor,
                  "where jobs run: local (worker threads here) or slurm (sbatch to a cluster)")
       ->check(CLI::IsMember({"local", "slurm"}))

@@ -113,6 +113,11 @@ if(TARGET hotbed_python_stubs)
   hotbed_python_test(service.slurm_executor service 900
                      ${CMAKE_CURRENT_SOURCE_DIR}/service/test_slurm_executor.py ${server} ${cli}
                      ${PROJECT_SOURCE_DIR})
+  # The dashboard (--http) in headless Chromium through Selenium: login, live curves, identity
+  # isolation, the alarm banner, a sweep side by side, a resumed event stream.
+  hotbed_python_test(service.dashboard service 600
+                     ${CMAKE_CURRENT_SOURCE_DIR}/service/test_dashboard.py ${server}
+                     ${PROJECT_SOURCE_DIR})
   # The reliability suite beyond the C++ tests (tests/reliability/): particle-file cases through
   # a real server from the CLI and the Python client; the data directory on a full disk (a
   # tmpfs mounted by the test, as root); kill -9 of the server at four moments of one job;
@@ -132,6 +137,12 @@ if(TARGET hotbed_python_stubs)
   hotbed_python_test(reliability.malformed_cases reliability 600
                      ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_malformed_cases.py ${server} ${cli})
 endif()
+
+# The Prometheus alerting rules (deploy/prometheus/) on a series recorded from a bed that
+# defluidized.
+add_test(NAME unit.prometheus_rules
+         COMMAND promtool test rules ${PROJECT_SOURCE_DIR}/deploy/prometheus/hotbed-rules.test.yml)
+set_tests_properties(unit.prometheus_rules PROPERTIES LABELS unit TIMEOUT 60)
 
 # The study's report (python3 -m hotbed.report) on small results files written here.
 add_test(NAME unit.study_report

@@ -18,6 +18,11 @@ bool ServiceContext::acquire_stream(const std::string& identity) {
   return true;
 }
 
+int ServiceContext::open_streams() {
+  std::lock_guard lock(mutex_);
+  return streams_;
+}
+
 void ServiceContext::release_stream(const std::string& identity) {
   std::lock_guard lock(mutex_);
   --streams_;

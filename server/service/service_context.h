@@ -70,6 +70,8 @@ struct ServiceContext {
   bool acquire_stream(const std::string& identity);
   /// Gives the slot back.
   void release_stream(const std::string& identity);
+  /// Stream slots taken now, every identity.
+  int open_streams();
 
   /// Open watch streams, so that begin_shutdown() can end them.
   void add_watch(std::uint64_t id, std::weak_ptr<WatchReactor> reactor);

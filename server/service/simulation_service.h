@@ -31,6 +31,9 @@ class SimulationService final : public v1::SimulationService::CallbackService {
   /// that grpc::Server::Shutdown need not wait for them); idempotent.
   void begin_shutdown();
 
+  /// Open WatchJob and FetchArtifact streams, every identity (for the metrics).
+  int open_streams() { return ctx_.open_streams(); }
+
   grpc::ServerUnaryReactor* SubmitJob(grpc::CallbackServerContext* context,
                                       const v1::SubmitJobRequest* request,
                                       v1::Job* response) override;

@@ -287,7 +287,9 @@ Status Runner::emit_frame() {
   if (gas_) f.gas_outlet_temperature = stats::gas_outlet_temperature(state_.gas);
   if (f.bed && gas_flows() && state_.step > schedule_.settle_steps) {
     f.defluidization = stats::defluidization(state_.particles, state_.gas.grid, *f.bed);
-    watch_defluidization(*f.defluidization);
+    const double gas_time =
+        static_cast<double>(state_.step - schedule_.settle_steps) * p_.numerics.dem_time_step;
+    if (gas_time >= stats::kAlarmGrace) watch_defluidization(*f.defluidization);
   }
   std::vector<double> cohesion;
   if (p_.bridges.enabled) {
@@ -387,10 +389,10 @@ void Runner::watch_defluidization(const stats::Defluidization& d) {
   if (state_.alarm_armed && d.index >= stats::kAlarmThreshold) {
     char text[256];
     std::snprintf(text, sizeof text,
-                  "defluidization index %.2f at t = %.3f s: gas carries %.0f %% of the bed, "
+                  "defluidization index %.2f at t = %.3f s: pressure drop off the bed weight %.2f, "
                   "no-bubbles %.2f, immobile %.0f %% and agglomerated %.0f %% of the bottom layer",
-                  d.index, state_.time, 100.0 * (1.0 - d.support_loss), d.no_bubbles,
-                  100.0 * d.immobile_bottom, 100.0 * d.agglomerated_bottom);
+                  d.index, state_.time, d.support_loss, d.no_bubbles, 100.0 * d.immobile_bottom,
+                  100.0 * d.agglomerated_bottom);
     observer_.on_alarm(Alarm{d.index, stats::kAlarmThreshold, state_.time, state_.step, text});
     state_.alarm_armed = false;
   } else if (!state_.alarm_armed && d.index < stats::kAlarmRearm) {

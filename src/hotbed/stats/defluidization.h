@@ -14,7 +14,9 @@
 //   index                the mean of the four, 0 … 1
 //
 // An alarm is raised when the index rises through kAlarmThreshold and re-armed once it has
-// fallen below kAlarmRearm (a hysteresis, so a noisy index raises one alarm, not many).
+// fallen below kAlarmRearm (a hysteresis, so a noisy index raises one alarm, not many). None is
+// raised in the first kAlarmGrace of gas flow: a packed bed at gas-on reads as a held one
+// (ΔP above its weight, no bubbles) until the gas has lifted it, 10–20 ms in the demo bed.
 
 #include "hotbed/gas/gas_field.h"
 #include "hotbed/particles/particle_store.h"
@@ -28,6 +30,7 @@ inline constexpr double kOverloadStart = 1.25;     ///< ΔP/(W/A) above which th
 inline constexpr double kOverloadFull = 2.0;       ///< and at which it counts fully [-]
 inline constexpr double kAlarmThreshold = 0.5;
 inline constexpr double kAlarmRearm = 0.4;
+inline constexpr double kAlarmGrace = 0.05;  ///< gas flow before the alarm is watched [s]
 
 struct Defluidization {
   double support_loss = 0.0;

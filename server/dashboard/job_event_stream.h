@@ -1,0 +1,64 @@
+#pragma once
+// One job's events for a browser, as Server-Sent Events (the dashboard's live view): every
+// stored event from a given seq on, as
+//     id: <seq>\nevent: <kind>\ndata: <the hotbed.v1.JobEvent as JSON>\n\n
+// then "event: end" once the job's terminal state change is sent. A comment line every
+// kHeartbeat while nothing happens keeps proxies from closing the connection. A browser that
+// loses the connection reconnects with Last-Event-ID and resumes after that seq, so its view
+// has no gap and no duplicate. Events come from the StreamHub's recent ones while the job
+// runs, from the store otherwise.
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "server/store/job_store.h"
+#include "server/stream/stream_hub.h"
+
+namespace hotbed::server {
+
+class JobEventStream {
+ public:
+  static constexpr auto kHeartbeat = std::chrono::seconds(10);
+  /// Events per chunk.
+  static constexpr int kBatch = 128;
+
+  JobEventStream(JobStore& store, StreamHub& hub, std::string job_id, std::int64_t from_seq);
+  ~JobEventStream();
+  JobEventStream(const JobEventStream&) = delete;
+  JobEventStream& operator=(const JobEventStream&) = delete;
+
+  /// The next chunk to send, waiting up to kHeartbeat for one: events, or a heartbeat comment;
+  /// nullopt once the end was sent (or the job is gone).
+  std::optional<std::string> next();
+
+  /// Ends a waiting next() at once (server shutdown): it returns nullopt.
+  void cancel();
+
+ private:
+  StreamHub::Listener listener();
+
+  JobStore& store_;
+  StreamHub& hub_;
+  const std::string job_id_;
+  std::int64_t next_seq_;
+  std::int64_t hub_token_ = 0;
+  bool ended_ = false;
+
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::uint64_t wakeups_ = 0;
+  bool cancelled_ = false;
+};
+
+/// One SSE message: "id: …\nevent: …\ndata: …\n\n" (data on one line).
+std::string sse_message(std::int64_t id, std::string_view event, std::string_view data);
+
+/// A stored event's payload (a serialized hotbed.v1.JobEvent) as JSON with the proto's field
+/// names, its seq set; nullopt when the payload is not a JobEvent.
+std::optional<std::string> job_event_json(const JobEvent& stored);
+
+}  // namespace hotbed::server
