@@ -30,6 +30,7 @@ from selenium import webdriver
 from selenium.webdriver.chrome.options import Options
 from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
+from selenium.webdriver.support.ui import Select
 
 from hotbed.pb import service_pb2
 from hotbed_server import ServerProcess, free_port
@@ -137,7 +138,9 @@ class Dashboard(unittest.TestCase):
         self.assertIn("RUNNING", self.text("job-state"))
         charts = self.browser.find_elements(By.CSS_SELECTOR, "#charts .uplot canvas")
         self.assertGreaterEqual(len(charts), 7, "seven charts")
-        time.sleep(1.0)
+        # Most of the run on the page (60 of its 90 frames: gas on, bubbling), for the picture.
+        wait_for(lambda: self.frames() >= 60, 120, "60 frames")
+        time.sleep(0.5)
         self.shot("dashboard_job.png")
         self.assertEqual(client.wait(job, timeout_s=300), service_pb2.JOB_STATE_SUCCEEDED)
         stored = len([e for e in client.watch(job) if e.HasField("stats_frame")])
@@ -199,9 +202,13 @@ class Dashboard(unittest.TestCase):
         self.assertEqual(len(legend), 5, "time and one series per job")
         for job in jobs:
             self.assertEqual(client.wait(job, timeout_s=300), service_pb2.JOB_STATE_SUCCEEDED)
+        texts = " ".join(e.text for e in legend)
+        # Another quantity for the same jobs: the hotter the gas, the warmer the spheres.
+        Select(self.browser.find_element(By.ID, "metric")).select_by_value("mean_particle_c")
+        wait_for(lambda: "mean particle temperature" in self.text("sweep-chart"), 10,
+                 "the chart of the particle temperature")
         time.sleep(1.5)
         self.shot("dashboard_sweep.png")
-        texts = " ".join(e.text for e in legend)
         for k in ("373.15", "383.15", "393.15", "403.15"):
             self.assertIn(k, texts)
 
