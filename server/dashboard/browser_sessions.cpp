@@ -1,18 +1,11 @@
 #include "server/dashboard/browser_sessions.h"
 
-#include <cstdio>
-#include <random>
+#include "hotbed/core/random_token.h"
 
 namespace hotbed::server {
 
 std::string BrowserSessions::open(const Viewer& viewer) {
-  std::random_device device;
-  std::string id;
-  char hex[9];
-  for (int i = 0; i < 8; ++i) {
-    std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(device()));
-    id += hex;
-  }
+  const std::string id = random_hex_token();
   const auto now = std::chrono::steady_clock::now();
   std::lock_guard lock(mutex_);
   drop_expired(now);

@@ -107,9 +107,8 @@ void DashboardServer::routes() {
                          "text/html; charset=utf-8");
   };
   http.Get("/", page);
-  http.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& response) {
-    response.status = 204;
-  });
+  http.Get("/favicon.ico",
+           [](const httplib::Request&, httplib::Response& response) { response.status = 204; });
   http.Get(R"(/static/(.+))", [](const httplib::Request& request, httplib::Response& response) {
     const std::string path = "/" + request.matches[1].str();
     const WebAsset* asset = find_web_asset(path);
@@ -232,9 +231,11 @@ void DashboardServer::serve_events(const Viewer& who, const std::string& job_id,
 
 Result<int> DashboardServer::start(const std::string& listen) {
   const auto colon = listen.rfind(':');
-  if (colon == std::string::npos) return Error{"--http: HOST:PORT expected, got \"" + listen + "\""};
+  if (colon == std::string::npos)
+    return Error{"--http: HOST:PORT expected, got \"" + listen + "\""};
   std::string host = listen.substr(0, colon);
-  if (host.size() > 1 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  if (host.size() > 1 && host.front() == '[' && host.back() == ']')
+    host = host.substr(1, host.size() - 2);
   int port = 0;
   try {
     port = std::stoi(listen.substr(colon + 1));

@@ -29,7 +29,10 @@ std::optional<std::string> job_event_json(const JobEvent& stored) {
 
 JobEventStream::JobEventStream(JobStore& store, StreamHub& hub, std::string job_id,
                                std::int64_t from_seq)
-    : store_(store), hub_(hub), job_id_(std::move(job_id)), next_seq_(std::max<std::int64_t>(1, from_seq)) {
+    : store_(store),
+      hub_(hub),
+      job_id_(std::move(job_id)),
+      next_seq_(std::max<std::int64_t>(1, from_seq)) {
   hub_token_ = hub_.subscribe(job_id_, listener());
 }
 

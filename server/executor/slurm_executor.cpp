@@ -5,9 +5,9 @@
 
 #include <cstdio>
 #include <fstream>
-#include <random>
 #include <system_error>
 
+#include "hotbed/core/random_token.h"
 #include "hotbed/core/sha256.h"
 #include "server/events/job_transition.h"
 #include "server/worker/job_observer.h"
@@ -24,18 +24,6 @@ constexpr auto kUnreachableBackoff = std::chrono::seconds(10);
 /// Polls in a row that must miss a Slurm job before it counts as gone (a listing can race a
 /// submit).
 constexpr int kMissingPollsForGone = 2;
-
-// 32 random bytes as 64 hex digits.
-std::string new_token() {
-  std::random_device device;
-  std::string token;
-  char hex[9];
-  for (int i = 0; i < 8; ++i) {
-    std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(device()));
-    token += hex;
-  }
-  return token;
-}
 
 // Writes `text` to `file` with `mode`, replacing it; false on failure.
 bool write_private(const fs::path& file, const std::string& text, mode_t mode) {
@@ -184,7 +172,7 @@ void SlurmExecutor::launch(const JobRecord& job) {
     return fail("the case could not be written to " + (prepared->dir / kJobCaseName).string() +
                 ", where the worker on its node reads it");
 
-  const std::string token = new_token();
+  const std::string token = random_hex_token();
   WorkerLaunch launch;
   launch.job_id = id;
   launch.attempt = job.attempts;

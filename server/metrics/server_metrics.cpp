@@ -100,7 +100,8 @@ std::string ServerMetrics::scrape(const std::optional<std::string>& owner) {
   for (MetricFamily* f : {&throughput, &simulated, &agglomerates, &pressure, &index})
     families.push_back(std::move(*f));
 
-  MetricFamily watch = gauge_family("hotbed_watch_streams", "open WatchJob and FetchArtifact streams");
+  MetricFamily watch =
+      gauge_family("hotbed_watch_streams", "open WatchJob and FetchArtifact streams");
   add_gauge(watch, {}, watch_streams_ ? watch_streams_() : 0);
   families.push_back(std::move(watch));
   MetricFamily dashboard =

@@ -34,6 +34,7 @@ from selenium.webdriver.support.ui import Select
 
 from hotbed.pb import service_pb2
 from hotbed_server import ServerProcess, free_port
+from waiting import wait_for
 
 SERVER, SOURCE = sys.argv[1:3] if len(sys.argv) > 2 else ("build/server/hotbed-server", ".")
 DEMO = os.path.join(SOURCE, "cases", "demo.json")
@@ -42,16 +43,6 @@ DEMO = os.path.join(SOURCE, "cases", "demo.json")
 GLUED = os.path.join(SOURCE, "cases", "demo_glued.json")
 SHOTS = os.environ.get("HOTBED_SCREENSHOTS")
 BUBBLING = {"numerics.duration_s": 0.3}
-
-
-def wait_for(condition, timeout_s, what):
-    deadline = time.time() + timeout_s
-    while time.time() < deadline:
-        value = condition()
-        if value:
-            return value
-        time.sleep(0.1)
-    raise AssertionError(f"timed out after {timeout_s} s waiting for {what}")
 
 
 class Dashboard(unittest.TestCase):

@@ -34,6 +34,7 @@ from hotbed.client import case_to_dict, load_case
 from hotbed.pb import service_pb2
 from hotbed_server import ServerProcess
 from slurm_cluster import SlurmCluster
+from waiting import wait_for
 
 SERVER, CLI, SOURCE = (sys.argv[1:4] if len(sys.argv) > 3 else
                        ("build/server/hotbed-server", "build/client/hotbed", "."))
@@ -51,16 +52,6 @@ RUNNING, SUCCEEDED, CANCELLED = (service_pb2.JOB_STATE_RUNNING, service_pb2.JOB_
 def series(path, name):
     with h5py.File(path, "r") as f:
         return np.asarray(f["timeseries"][name])
-
-
-def wait_for(condition, timeout_s, what):
-    deadline = time.time() + timeout_s
-    while time.time() < deadline:
-        value = condition()
-        if value:
-            return value
-        time.sleep(0.05)
-    raise AssertionError(f"timed out after {timeout_s} s waiting for {what}")
 
 
 class SlurmExecutor(unittest.TestCase):
