@@ -16,25 +16,18 @@ import tempfile
 import time
 import unittest
 
-import h5py
 import numpy as np
 
 from hotbed.client import case_to_dict, load_case
 from hotbed.pb import service_pb2
 from hotbed_server import ServerProcess
+from short_demo import COMPARED_COLUMNS, SHORT_DEMO, series
 
 SERVER, CLI, SOURCE = (sys.argv[1:4] if len(sys.argv) > 3 else
                        ("build/server/hotbed-server", "build/client/hotbed", "."))
 DEMO = os.path.join(SOURCE, "cases", "demo.json")
-# The demo bed with gas, heat and bridges, shortened; a checkpoint every 10 ms.
-SHORT = {"settling.duration_s": 0.05, "numerics.duration_s": 0.05,
-         "output.checkpoint_interval_s": 0.01, "output.snapshot_interval_s": 0.025}
+SHORT = SHORT_DEMO
 KILL_AT = (None, 0.1, 0.5, 0.9)  # progress at each kill; None: while still queued
-
-
-def series(path, name):
-    with h5py.File(path, "r") as f:
-        return np.asarray(f["timeseries"][name])
 
 
 class KillServer(unittest.TestCase):
@@ -86,8 +79,7 @@ class KillServer(unittest.TestCase):
                 server.stop()
             fetched, ref = os.path.join(out, "results.h5"), os.path.join(reference, "results.h5")
             self.assertEqual(len(steps), len(series(ref, "time")), "every frame streamed once")
-            for name in ("time", "kinetic_energy", "contacts", "agglomerate_count",
-                         "mean_particle_temperature", "pressure_drop"):
+            for name in COMPARED_COLUMNS:
                 np.testing.assert_array_equal(series(fetched, name), series(ref, name), name)
 
 

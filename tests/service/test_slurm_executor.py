@@ -27,31 +27,23 @@ import threading
 import time
 import unittest
 
-import h5py
 import numpy as np
 
 from hotbed.client import case_to_dict, load_case
 from hotbed.pb import service_pb2
 from hotbed_server import ServerProcess
+from short_demo import COMPARED_COLUMNS, SHORT_DEMO, series
 from slurm_cluster import SlurmCluster
 from waiting import wait_for
 
 SERVER, CLI, SOURCE = (sys.argv[1:4] if len(sys.argv) > 3 else
                        ("build/server/hotbed-server", "build/client/hotbed", "."))
 DEMO = os.path.join(SOURCE, "cases", "demo.json")
-# The demo bed with gas, heat and bridges, shortened; a checkpoint every 10 ms of 0.1 s.
-SHORT = {"settling.duration_s": 0.05, "numerics.duration_s": 0.05,
-         "output.checkpoint_interval_s": 0.01, "output.snapshot_interval_s": 0.025}
+SHORT = SHORT_DEMO
 INLET_K = (373.15, 383.15, 393.15, 403.15)
-COLUMNS = ("time", "kinetic_energy", "contacts", "agglomerate_count",
-           "mean_particle_temperature", "pressure_drop")
+COLUMNS = COMPARED_COLUMNS
 RUNNING, SUCCEEDED, CANCELLED = (service_pb2.JOB_STATE_RUNNING, service_pb2.JOB_STATE_SUCCEEDED,
                                  service_pb2.JOB_STATE_CANCELLED)
-
-
-def series(path, name):
-    with h5py.File(path, "r") as f:
-        return np.asarray(f["timeseries"][name])
 
 
 class SlurmExecutor(unittest.TestCase):
