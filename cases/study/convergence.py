@@ -1,14 +1,14 @@
 #!/usr/bin/python3
 """The time-step check of docs/paper.md §2: the same paper case over its first seconds of gas
-at the paper's Δt and at the step the study uses, beside a second seed at the study's step
-(the scatter that counts as "the same"). Compares, in windows of WINDOW seconds from gas-on:
+at the paper's Δt and at the step the study uses, beside other seeds at the study's step (the
+scatter that counts as "the same"). Compares, in windows of WINDOW seconds from gas-on:
 agglomerate count, spheres in agglomerates, ΔP/(W/A), bubble fraction, mean particle
 temperature, and the particle- and gas-temperature profiles in the bottom 10 mm.
 
-usage: convergence.py REFERENCE_DIR STUDY_DIR SEED_DIR -o OUT_DIR [--window 0.5] [--until 2]
+usage: convergence.py REFERENCE_DIR STUDY_DIR SEED_DIR... -o OUT_DIR [--window 0.5] [--until 2]
 Writes OUT_DIR/timestep_check.csv (one row per window and run) and timestep_check.png, and
-prints for each quantity whether |study − reference| stays within the seed scatter
-|seed − study| (or within 5 % of the reference, of its rise above 368.15 K for a temperature,
+prints for each quantity whether |study − reference| stays within the seed scatter, the
+largest |seed − study| over the seeds (or within 5 % of the reference, of its rise above 368.15 K for a temperature,
 where the scatter is smaller).
 """
 import argparse
@@ -57,13 +57,15 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("reference")
     parser.add_argument("study")
-    parser.add_argument("seed")
+    parser.add_argument("seeds", nargs="+")
     parser.add_argument("-o", "--output", required=True)
     parser.add_argument("--window", type=float, default=0.5)
     parser.add_argument("--until", type=float, default=2.0)
     args = parser.parse_args(argv)
-    runs = {"reference": load_run(args.reference), "study": load_run(args.study),
-            "seed": load_run(args.seed)}
+    runs = {"reference": load_run(args.reference), "study": load_run(args.study)}
+    seed_keys = ["seed"] + [f"seed {i + 2}" for i in range(len(args.seeds) - 1)]
+    for key, path in zip(seed_keys, args.seeds):
+        runs[key] = load_run(path)
     until = min(args.until, *(float(r.time[-1]) for r in runs.values()))
     table = {k: windows(r, args.window, until) for k, r in runs.items()}
     os.makedirs(args.output, exist_ok=True)
@@ -87,10 +89,11 @@ def main(argv=None):
         ax.grid(alpha=0.3)
         ref = np.array([r[name] for r in table["reference"]])
         study = np.array([r[name] for r in table["study"]])
-        seed = np.array([r[name] for r in table["seed"]])
+        scatter = np.max([np.abs(np.array([r[name] for r in table[k]]) - study)
+                          for k in seed_keys], axis=0)
         # 5 % of the quantity, or for a temperature of its rise since the start
         scale = np.abs(ref - START_K) if "temperature" in name else np.abs(ref)
-        allowed = np.maximum(np.abs(seed - study), 0.05 * scale)
+        allowed = np.maximum(scatter, 0.05 * scale)
         ok = bool(np.all(np.abs(study - ref) <= allowed))
         verdicts.append((name, ok, np.abs(study - ref), allowed))
     axes[0].legend(fontsize=7)

@@ -25,6 +25,8 @@ p110|paper_110C.json|FROM_SETTLED numerics.duration_s=30
 p120|paper_120C.json|FROM_SETTLED
 p130|paper_130C.json|FROM_SETTLED
 p110_seed2|paper_110C.json|seed=2 numerics.duration_s=2
+p110_seed3|paper_110C.json|seed=3 numerics.duration_s=2
+p110_seed4|paper_110C.json|seed=4 numerics.duration_s=2
 p110_dt05|paper_110C.json|numerics.dem_time_step_s=5e-7 numerics.duration_s=2
 p110_dt2|paper_110C.json|numerics.dem_time_step_s=2e-6 numerics.duration_s=2
 p130_preheated|paper_130C.json|PREHEATED=403.15 numerics.duration_s=2
