@@ -133,48 +133,54 @@ void DashboardServer::routes() {
     response.set_content("{}", kJson);
   });
 
-  http.Get("/api/me", [this](const httplib::Request& request, httplib::Response& response) {
-    const auto who = viewer(request);
-    if (!who) return json_error(response, 401, "log in with your token");
-    response.set_content("{\"identity\": " + json_quote(who->identity) +
-                             ", \"alarm_threshold\": " + std::to_string(stats::kAlarmThreshold) +
-                             ", \"tokens\": " + (auth_.requires_tokens() ? "true" : "false") +
-                             ", \"version\": " + json_quote(HOTBED_VERSION) + "}",
-                         kJson);
-  });
+  // A handler of the API's data: 401 unless the caller is known, then `handler(who, …)`.
+  const auto for_viewer = [this](auto handler) {
+    return [this, handler](const httplib::Request& request, httplib::Response& response) {
+      const auto who = viewer(request);
+      if (!who) return json_error(response, 401, "log in with your token");
+      handler(*who, request, response);
+    };
+  };
 
-  http.Get("/api/jobs", [this](const httplib::Request& request, httplib::Response& response) {
-    const auto who = viewer(request);
-    if (!who) return json_error(response, 401, "log in with your token");
-    std::vector<JobRecord> jobs;
-    std::string page_token;
-    do {
-      auto page = store_.list(who->identity, {}, JobStore::kMaxPageSize, page_token);
-      if (!page) return json_error(response, 500, page.error().to_string());
-      jobs.insert(jobs.end(), page->jobs.begin(), page->jobs.end());
-      page_token = page->next_page_token;
-    } while (!page_token.empty());
-    std::string body = "{\"jobs\": [";
-    for (auto it = jobs.rbegin(); it != jobs.rend(); ++it)
-      body += (it == jobs.rbegin() ? "" : ", ") + job_json(*it, hub_);
-    response.set_content(body + "]}", kJson);
-  });
+  http.Get("/api/me", for_viewer([this](const Viewer& who, const httplib::Request&,
+                                        httplib::Response& response) {
+             response.set_content(
+                 "{\"identity\": " + json_quote(who.identity) +
+                     ", \"alarm_threshold\": " + std::to_string(stats::kAlarmThreshold) +
+                     ", \"tokens\": " + (auth_.requires_tokens() ? "true" : "false") +
+                     ", \"version\": " + json_quote(HOTBED_VERSION) + "}",
+                 kJson);
+           }));
+
+  http.Get("/api/jobs", for_viewer([this](const Viewer& who, const httplib::Request&,
+                                          httplib::Response& response) {
+             std::vector<JobRecord> jobs;
+             std::string page_token;
+             do {
+               auto page = store_.list(who.identity, {}, JobStore::kMaxPageSize, page_token);
+               if (!page) return json_error(response, 500, page.error().to_string());
+               jobs.insert(jobs.end(), page->jobs.begin(), page->jobs.end());
+               page_token = page->next_page_token;
+             } while (!page_token.empty());
+             std::string body = "{\"jobs\": [";
+             for (auto it = jobs.rbegin(); it != jobs.rend(); ++it)
+               body += (it == jobs.rbegin() ? "" : ", ") + job_json(*it, hub_);
+             response.set_content(body + "]}", kJson);
+           }));
 
   http.Get(R"(/api/jobs/(j-[0-9a-f]{16}))",
-           [this](const httplib::Request& request, httplib::Response& response) {
-             const auto who = viewer(request);
-             if (!who) return json_error(response, 401, "log in with your token");
-             auto job = store_.get(who->identity, request.matches[1].str());
+           for_viewer([this](const Viewer& who, const httplib::Request& request,
+                             httplib::Response& response) {
+             auto job = store_.get(who.identity, request.matches[1].str());
              if (!job) return json_error(response, 404, "no such job");
              response.set_content(job_json(*job, hub_), kJson);
-           });
+           }));
 
   http.Get(R"(/api/jobs/(j-[0-9a-f]{16})/events)",
-           [this](const httplib::Request& request, httplib::Response& response) {
-             const auto who = viewer(request);
-             if (!who) return json_error(response, 401, "log in with your token");
-             serve_events(*who, request.matches[1].str(), request, response);
-           });
+           for_viewer([this](const Viewer& who, const httplib::Request& request,
+                             httplib::Response& response) {
+             serve_events(who, request.matches[1].str(), request, response);
+           }));
 
   http.Get("/metrics", [this](const httplib::Request& request, httplib::Response& response) {
     std::optional<std::string> owner;

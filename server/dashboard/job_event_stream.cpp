@@ -2,7 +2,6 @@
 
 #include <google/protobuf/util/json_util.h>
 
-#include "server/events/event_kinds.h"
 #include "server/service/job_convert.h"
 
 namespace hotbed::server {
@@ -15,15 +14,12 @@ std::string sse_message(std::int64_t id, std::string_view event, std::string_vie
   return m + "\n\n";
 }
 
-std::optional<std::string> job_event_json(const JobEvent& stored) {
-  auto event = to_proto(stored);
-  if (!event) return std::nullopt;
+std::optional<std::string> job_event_json(const v1::JobEvent& event) {
   google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;
   options.always_print_primitive_fields = true;  // a time of 0 is still a time
   std::string json;
-  if (!google::protobuf::util::MessageToJsonString(*event, &json, options).ok())
-    return std::nullopt;
+  if (!google::protobuf::util::MessageToJsonString(event, &json, options).ok()) return std::nullopt;
   return json;
 }
 
@@ -77,15 +73,14 @@ std::optional<std::string> JobEventStream::next() {
     std::string chunk;
     for (const JobEvent& e : events) {
       next_seq_ = e.seq + 1;
-      auto json = job_event_json(e);
+      const auto event = to_proto(e);
+      const auto json = event ? job_event_json(*event) : std::nullopt;
       if (!json) continue;
       chunk += sse_message(e.seq, e.kind, *json);
-      if (e.kind == kStateEventKind) {
-        if (auto event = to_proto(e); event && is_terminal_event(*event)) {
-          chunk += "event: end\ndata: {}\n\n";
-          ended_ = true;
-          break;
-        }
+      if (is_terminal_event(*event)) {
+        chunk += "event: end\ndata: {}\n\n";
+        ended_ = true;
+        break;
       }
     }
     return chunk;

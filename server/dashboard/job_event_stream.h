@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "hotbed/v1/service.pb.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
 
@@ -57,8 +58,8 @@ class JobEventStream {
 /// One SSE message: "id: …\nevent: …\ndata: …\n\n" (data on one line).
 std::string sse_message(std::int64_t id, std::string_view event, std::string_view data);
 
-/// A stored event's payload (a serialized hotbed.v1.JobEvent) as JSON with the proto's field
-/// names, its seq set; nullopt when the payload is not a JobEvent.
-std::optional<std::string> job_event_json(const JobEvent& stored);
+/// A JobEvent as JSON with the proto's field names and every plain field (a time of 0 too);
+/// nullopt if it cannot be printed.
+std::optional<std::string> job_event_json(const v1::JobEvent& event);
 
 }  // namespace hotbed::server

@@ -30,6 +30,7 @@
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/sim/run.h"
 #include "server/node/report_client.h"
+#include "server/worker/job_events.h"
 #include "server/worker/job_log_file.h"
 #include "server/worker/job_observer.h"
 #include "server/worker/job_preparation.h"
@@ -75,12 +76,6 @@ std::string node_name() {
   char host[256] = {};
   if (gethostname(host, sizeof host - 1) != 0) return "unknown";
   return host;
-}
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
 }
 
 // The stop signals, taken by a thread of their own: each asks the run to stop (once).
@@ -182,8 +177,7 @@ int work(const Flags& flags, StopSignals& signals) {
 
   if (client.superseded()) return 3;  // another attempt owns the job; it reports
   if (!summary.ok()) return fail(summary.error().to_string());
-  const std::string where =
-      "t = " + number(summary->time) + " s after " + std::to_string(summary->steps) + " steps";
+  const std::string where = run_end_text(*summary);
   const bool completed = summary->status == sim::RunStatus::kCompleted;
   const std::string signal = signals.received();
   const bool recorded =

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "server/events/progress_proto.h"
+
 namespace hotbed::server {
 
 namespace {
@@ -42,11 +44,7 @@ void ReportClient::emit(std::string_view kind, const v1::JobEvent& event) {
 
 void ReportClient::progress(const JobProgress& p) {
   v1::JobProgress message;
-  message.set_step(p.step);
-  message.set_total_steps(p.total_steps);
-  message.set_simulated_time_s(p.simulated_time_s);
-  message.set_end_time_s(p.end_time_s);
-  message.set_particle_steps_per_s(p.particle_steps_per_s);
+  copy_progress(p, message);
   {
     std::lock_guard lock(mutex_);
     progress_ = std::move(message);

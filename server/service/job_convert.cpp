@@ -20,14 +20,6 @@ std::int64_t now_ms() {
       .count();
 }
 
-void copy_progress(const JobProgress& progress, v1::JobProgress& out) {
-  out.set_step(progress.step);
-  out.set_total_steps(progress.total_steps);
-  out.set_simulated_time_s(progress.simulated_time_s);
-  out.set_end_time_s(progress.end_time_s);
-  out.set_particle_steps_per_s(progress.particle_steps_per_s);
-}
-
 v1::Job to_proto(const JobRecord& r, bool full, int queue_position) {
   v1::Job job;
   job.set_id(r.id);

@@ -9,6 +9,7 @@
 #include "hotbed/v1/service.pb.h"
 #include "server/events/event_kinds.h"
 #include "server/events/job_state_proto.h"
+#include "server/events/progress_proto.h"
 #include "server/store/job_store.h"
 
 namespace hotbed::server {
@@ -16,9 +17,6 @@ namespace hotbed::server {
 /// A stored job as a v1::Job. `full` adds case_spec (parsed back from the stored JSON);
 /// `queue_position` is 1 for the next QUEUED job to start, 0 when not queued.
 v1::Job to_proto(const JobRecord& record, bool full, int queue_position = 0);
-
-/// The stored progress of a job into its message.
-void copy_progress(const JobProgress& progress, v1::JobProgress& out);
 
 /// A stored event as the message WatchJob sends: the payload parsed as a v1::JobEvent, its
 /// seq the store's and its time the store's where the payload has none. nullopt when the

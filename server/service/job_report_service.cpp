@@ -9,6 +9,7 @@
 #include "hotbed/core/sha256.h"
 #include "server/events/event_kinds.h"
 #include "server/events/job_transition.h"
+#include "server/events/progress_proto.h"
 
 namespace hotbed::server {
 
@@ -75,16 +76,8 @@ grpc::Status JobReportService::Report(grpc::ServerContext*, const v1::ReportRequ
     for (const JobEvent& stored : appended->stored) hub_.publish(stored);
     reply->set_acknowledged_seq(appended->acknowledged_seq);
   }
-  if (request->has_progress()) {
-    const auto& p = request->progress();
-    JobProgress progress;
-    progress.step = p.step();
-    progress.total_steps = p.total_steps();
-    progress.simulated_time_s = p.simulated_time_s();
-    progress.end_time_s = p.end_time_s();
-    progress.particle_steps_per_s = p.particle_steps_per_s();
-    (void)store_.update_progress(id, progress);
-  }
+  if (request->has_progress())
+    (void)store_.update_progress(id, stored_progress(request->progress()));
   reply->set_stop_requested(job->cancel_requested);
   if (request->outcome() == v1::WORKER_OUTCOME_UNSPECIFIED) return grpc::Status::OK;
   return record_outcome(*request, *reply);

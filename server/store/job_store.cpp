@@ -138,6 +138,15 @@ void check_job_id(std::vector<FieldError>& errors, const std::string& id) {
   }
 }
 
+// INVALID_ARGUMENT naming each bad field of an owner's call on job `id`; nullopt when fine.
+std::optional<StoreError> check_owned_call(const std::string& owner, const std::string& id) {
+  std::vector<FieldError> errors;
+  check_owner(errors, owner);
+  check_job_id(errors, id);
+  if (errors.empty()) return std::nullopt;
+  return invalid(std::move(errors));
+}
+
 void check_labels(std::vector<FieldError>& errors, const std::string& field, const Labels& labels) {
   for (const auto& [key, value] : labels) {
     const std::string at = field + "[" + shown(key) + "]";
@@ -449,10 +458,7 @@ VALUES (?, ?, ?, ?, ?, 'QUEUED', ?, ?, ?, ?))sql");
 
 StoreResult<JobRecord> JobStore::get(const std::string& owner, const std::string& id) {
   return impl_->guarded("get", [&]() -> StoreResult<JobRecord> {
-    std::vector<FieldError> errors;
-    check_owner(errors, owner);
-    check_job_id(errors, id);
-    if (!errors.empty()) return invalid(std::move(errors));
+    if (auto bad = check_owned_call(owner, id)) return *bad;
     auto job = impl_->find(id, &owner);
     if (!job) return not_found(id);
     return std::move(*job);
@@ -531,10 +537,7 @@ StoreResult<JobRecord> JobStore::cancel(const std::string& owner, const std::str
   return impl_->guarded(
       "cancel",
       [&]() -> StoreResult<JobRecord> {
-        std::vector<FieldError> errors;
-        check_owner(errors, owner);
-        check_job_id(errors, id);
-        if (!errors.empty()) return invalid(std::move(errors));
+        if (auto bad = check_owned_call(owner, id)) return *bad;
         SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
         auto job = impl_->find(id, &owner);
         if (!job) return not_found(id);
@@ -567,10 +570,7 @@ StoreStatus JobStore::remove(const std::string& owner, const std::string& id) {
   return impl_->guarded(
       "remove",
       [&]() -> StoreStatus {
-        std::vector<FieldError> errors;
-        check_owner(errors, owner);
-        check_job_id(errors, id);
-        if (!errors.empty()) return invalid(std::move(errors));
+        if (auto bad = check_owned_call(owner, id)) return *bad;
         {
           SQLite::Transaction txn(impl_->db, SQLite::TransactionBehavior::IMMEDIATE);
           auto job = impl_->find(id, &owner);

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <string>
 
 #include "server/events/stream_columns.h"
 
@@ -92,6 +94,12 @@ v1::JobEvent log_event(v1::LogLevel level, std::string_view text) {
   event.mutable_log_line()->set_level(level);
   event.mutable_log_line()->set_text(std::string(text));
   return event;
+}
+
+std::string run_end_text(const sim::RunSummary& summary) {
+  char time[32];
+  std::snprintf(time, sizeof time, "%.6g", summary.time);
+  return "t = " + std::string(time) + " s after " + std::to_string(summary.steps) + " steps";
 }
 
 v1::LogLevel log_level_of(std::string_view line) {

@@ -38,6 +38,9 @@ v1::JobEvent alarm_event(const sim::Alarm& alarm);
 /// A log line as a JobEvent; time stamp now.
 v1::JobEvent log_event(v1::LogLevel level, std::string_view text);
 
+/// Where a run ended, for the messages of its outcome: "t = 0.45 s after 450000 steps".
+std::string run_end_text(const sim::RunSummary& summary);
+
 /// The level a line of the engine's log has: WARNING for "warning: …", ERROR for "error: …",
 /// INFO otherwise.
 v1::LogLevel log_level_of(std::string_view line);

@@ -29,13 +29,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// "%.6g" of a number, for messages.
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 // One job's event channel inside the server: queues each event for the job's EventWriter
 // (which stores it and publishes it off the engine thread), and mirrors what happens in the
 // job's log.txt. A store failure here costs the event, never the run; it is noted in log.txt.
@@ -293,8 +286,7 @@ void WorkerPool::run_job(const JobRecord& job) {
            (channel.found_disk_full() ? disk + "; " : std::string()) + summary.error().to_string());
     return;
   }
-  const std::string where =
-      "t = " + number(summary->time) + " s after " + std::to_string(summary->steps) + " steps";
+  const std::string where = run_end_text(*summary);
   if (channel.found_disk_full() && summary->status != sim::RunStatus::kCompleted) {
     finish(JobState::kFailed, disk + " (stopped at " + where + ")");
     return;
