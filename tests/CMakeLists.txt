@@ -33,6 +33,9 @@ foreach(tier unit physics service reliability slow)
     if(stem MATCHES "^server_worker_")  # server_worker_*.cpp: the worker pool, with the engine
       target_link_libraries(${target} PRIVATE hotbed_server_worker)
     endif()
+    if(stem MATCHES "^server_dashboard_")  # server_dashboard_*.cpp: the HTTP side
+      target_link_libraries(${target} PRIVATE hotbed_server_dashboard)
+    endif()
     if(stem MATCHES "^server_executor_")  # server_executor_*.cpp: executors and Slurm commands
       target_link_libraries(${target} PRIVATE hotbed_server_executor)
     endif()

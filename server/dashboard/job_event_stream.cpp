@@ -52,15 +52,8 @@ void JobEventStream::cancel() {
   changed_.notify_all();
 }
 
-std::optional<std::string> JobEventStream::next() {
-  if (ended_) return std::nullopt;
-  std::uint64_t seen = 0;
-  {
-    std::lock_guard lock(mutex_);
-    if (cancelled_) return std::nullopt;
-    seen = wakeups_;
-  }
-  // Read what is there: the hub's recent events while it still holds next_seq_, else the store.
+std::optional<std::string> JobEventStream::read_events() {
+  // The hub's recent events while it still holds next_seq_, else the store.
   std::vector<JobEvent> events;
   if (auto recent = hub_.recent(job_id_, next_seq_, kBatch)) {
     events = std::move(*recent);
@@ -69,35 +62,59 @@ std::optional<std::string> JobEventStream::next() {
     if (!stored) return std::nullopt;  // the job is gone
     events = std::move(*stored);
   }
-  if (!events.empty()) {
-    std::string chunk;
-    for (const JobEvent& e : events) {
-      next_seq_ = e.seq + 1;
-      const auto event = to_proto(e);
-      const auto json = event ? job_event_json(*event) : std::nullopt;
-      if (!json) continue;
-      chunk += sse_message(e.seq, e.kind, *json);
-      if (is_terminal_event(*event)) {
-        chunk += "event: end\ndata: {}\n\n";
-        ended_ = true;
-        break;
-      }
+  std::string chunk;
+  for (const JobEvent& e : events) {
+    next_seq_ = e.seq + 1;
+    const auto event = to_proto(e);
+    const auto json = event ? job_event_json(*event) : std::nullopt;
+    if (!json) continue;
+    chunk += sse_message(e.seq, e.kind, *json);
+    if (is_terminal_event(*event)) {
+      chunk += "event: end\ndata: {}\n\n";
+      ended_ = true;
+      break;
     }
-    return chunk;
   }
-  // Nothing new. A job that ended before this stream (its terminal event already read by an
-  // earlier connection) has nothing more to say.
-  if (auto job = store_.find(job_id_); !job || is_terminal(job->state)) {
-    // The terminal event is stored just after the transition: look once more.
-    if (auto late = store_.events(job_id_, next_seq_, 1); job && late && !late->empty())
-      return next();
-    ended_ = true;
-    return std::string("event: end\ndata: {}\n\n");
+  return chunk;
+}
+
+std::optional<std::string> JobEventStream::next() {
+  for (;;) {
+    if (ended_) return std::nullopt;
+    std::uint64_t seen = 0;
+    {
+      std::lock_guard lock(mutex_);
+      if (cancelled_) return std::nullopt;
+      seen = wakeups_;
+    }
+    auto chunk = read_events();
+    if (!chunk) return std::nullopt;
+    if (!chunk->empty()) return chunk;
+
+    // Nothing new. The store marks a job terminal just before it stores (then publishes) the
+    // terminal state change, and the hub closes the job's stream after that: until then, or
+    // for kTerminalGrace for a job that ended before this server started, more may come.
+    auto job = store_.find(job_id_);
+    if (!job) return std::nullopt;  // deleted
+    std::chrono::steady_clock::duration wait = kHeartbeat;
+    if (is_terminal(job->state)) {
+      const auto now = std::chrono::steady_clock::now();
+      if (!terminal_seen_) terminal_seen_ = now;
+      const auto waited = now - *terminal_seen_;
+      if (hub_.closed(job_id_) || waited >= kTerminalGrace) {
+        chunk = read_events();  // what was stored before the close
+        if (!chunk) return std::nullopt;
+        if (ended_) return chunk;
+        ended_ = true;
+        return *chunk + "event: end\ndata: {}\n\n";
+      }
+      wait = kTerminalGrace - waited;
+    }
+    std::unique_lock lock(mutex_);
+    changed_.wait_for(lock, wait, [&] { return cancelled_ || wakeups_ != seen; });
+    if (cancelled_) return std::nullopt;
+    if (!is_terminal(job->state) && wakeups_ == seen) return std::string(": heartbeat\n\n");
   }
-  std::unique_lock lock(mutex_);
-  changed_.wait_for(lock, kHeartbeat, [&] { return cancelled_ || wakeups_ != seen; });
-  if (cancelled_) return std::nullopt;
-  return std::string(": heartbeat\n\n");
 }
 
 }  // namespace hotbed::server

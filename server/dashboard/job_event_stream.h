@@ -24,6 +24,9 @@ namespace hotbed::server {
 class JobEventStream {
  public:
   static constexpr auto kHeartbeat = std::chrono::seconds(10);
+  /// How long a job found terminal in the store may still take to store its last event, when
+  /// the hub does not say it has (a job that ended before this server started).
+  static constexpr auto kTerminalGrace = std::chrono::seconds(1);
   /// Events per chunk.
   static constexpr int kBatch = 128;
 
@@ -41,6 +44,8 @@ class JobEventStream {
 
  private:
   StreamHub::Listener listener();
+  /// The events from next_seq_ on as SSE messages ("" if none; nullopt if the job is gone).
+  std::optional<std::string> read_events();
 
   JobStore& store_;
   StreamHub& hub_;
@@ -48,6 +53,7 @@ class JobEventStream {
   std::int64_t next_seq_;
   std::int64_t hub_token_ = 0;
   bool ended_ = false;
+  std::optional<std::chrono::steady_clock::time_point> terminal_seen_;
 
   std::mutex mutex_;
   std::condition_variable changed_;
