@@ -14,13 +14,12 @@
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 
+#include "hotbed/core/file_text.h"
 #include "hotbed/io/hdf5_file.h"
 #include "server/dashboard/dashboard_server.h"
 #include "server/executor/local_executor.h"
@@ -58,14 +57,6 @@ struct Flags {
   SlurmOptions slurm;
   double slurm_poll_s = 2.0;
 };
-
-std::optional<std::string> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // This program's own directory, where hotbed-worker is installed beside it.
 std::filesystem::path own_directory() {
@@ -129,8 +120,8 @@ int serve(const Flags& flags) {
   }
   std::shared_ptr<grpc::ServerCredentials> credentials = grpc::InsecureServerCredentials();
   if (!flags.tls_cert.empty()) {
-    const auto cert = read_file(flags.tls_cert);
-    const auto key = read_file(flags.tls_key);
+    const auto cert = hotbed::read_file_text(flags.tls_cert);
+    const auto key = hotbed::read_file_text(flags.tls_key);
     if (!cert || !key) {
       spdlog::error("event=refused msg=\"cannot read --tls-cert {} or --tls-key {}\"",
                     flags.tls_cert, flags.tls_key);

@@ -19,14 +19,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stop_token>
 #include <string>
 #include <thread>
 
 #include "hotbed/case/case_loader.h"
 #include "hotbed/case/to_params.h"
+#include "hotbed/core/file_text.h"
 #include "hotbed/io/hdf5_file.h"
 #include "hotbed/sim/run.h"
 #include "server/node/report_client.h"
@@ -56,14 +55,6 @@ struct Flags {
   std::string tls_ca;
   double deliver_timeout_s = 600.0;
 };
-
-std::optional<std::string> read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ')) s.pop_back();
@@ -118,7 +109,7 @@ class StopSignals {
 
 int work(const Flags& flags, StopSignals& signals) {
   const fs::path dir = flags.job_dir;
-  const auto token = read_file(flags.token_file);
+  const auto token = hotbed::read_file_text(flags.token_file);
   if (!token) {
     std::fprintf(stderr, "hotbed-worker: --token-file %s cannot be read\n",
                  flags.token_file.c_str());
@@ -126,7 +117,7 @@ int work(const Flags& flags, StopSignals& signals) {
   }
   std::shared_ptr<grpc::ChannelCredentials> credentials = grpc::InsecureChannelCredentials();
   if (!flags.tls_ca.empty()) {
-    const auto ca = read_file(flags.tls_ca);
+    const auto ca = hotbed::read_file_text(flags.tls_ca);
     if (!ca) {
       std::fprintf(stderr, "hotbed-worker: --tls-ca %s cannot be read\n", flags.tls_ca.c_str());
       return 2;
@@ -148,7 +139,7 @@ int work(const Flags& flags, StopSignals& signals) {
                                                                                              : 3;
   };
 
-  const auto case_text = read_file(dir / kJobCaseName);
+  const auto case_text = hotbed::read_file_text(dir / kJobCaseName);
   if (!case_text) return fail((dir / kJobCaseName).string() + " cannot be read on " + target.node);
   auto spec = casefile::parse_case(*case_text, casefile::CaseFormat::kJson, kJobCaseName);
   if (!spec.ok()) return fail(spec.error().to_string());

@@ -1,7 +1,6 @@
 #include "server/service/auth.h"
 
-#include <fstream>
-#include <sstream>
+#include "hotbed/core/file_text.h"
 
 namespace hotbed::server {
 namespace {
@@ -18,11 +17,9 @@ std::string_view trim(std::string_view s) {
 Authenticator Authenticator::local() { return Authenticator{}; }
 
 Result<Authenticator> Authenticator::from_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return Error{"cannot read the tokens file " + file.string()};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return from_text(text.str(), file.string());
+  const auto text = read_file_text(file);
+  if (!text) return Error{"cannot read the tokens file " + file.string()};
+  return from_text(*text, file.string());
 }
 
 Result<Authenticator> Authenticator::from_text(std::string_view text, const std::string& source) {

@@ -5,8 +5,8 @@
 #include <unistd.h>
 
 #include <fstream>
-#include <sstream>
 
+#include "hotbed/core/file_text.h"
 #include "hotbed/sim/dem_stepper.h"
 
 namespace hotbed::server {
@@ -18,11 +18,8 @@ CostCalibration::CostCalibration(fs::path data_dir, int threads_per_job)
       scratch_(data_dir / "calibration"),
       threads_per_job_(std::max(1, threads_per_job)),
       machine_(sim::machine_key()) {
-  std::ifstream in(file_);
-  if (in) {
-    std::stringstream text;
-    text << in.rdbuf();
-    auto loaded = sim::parse_cost_model(text.str(), machine_);
+  if (const auto text = read_file_text(file_)) {
+    auto loaded = sim::parse_cost_model(*text, machine_);
     if (loaded) {
       model_ = std::move(*loaded);
       spdlog::info("event=cost_model_loaded file={} correction={:.3f} jobs={}", file_.string(),

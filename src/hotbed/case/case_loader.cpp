@@ -6,13 +6,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "hotbed/case/json_reader.h"
 #include "hotbed/case/json_schema_check.h"
 #include "hotbed/case/text_schema_check.h"
+#include "hotbed/core/file_text.h"
 
 namespace hotbed::casefile {
 namespace {
@@ -94,10 +93,9 @@ Result<v1::CaseSpec> load_case(const std::filesystem::path& file) {
     if (!std::filesystem::is_regular_file(file, ec)) {
       return Error{file.string() + ": no such case file"};
     }
-    std::ifstream in(file, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.is_open() || in.bad()) return Error{file.string() + ": cannot read the case file"};
-    return parse_case(text, *format, file.string());
+    const auto text = read_file_text(file);
+    if (!text) return Error{file.string() + ": cannot read the case file"};
+    return parse_case(*text, *format, file.string());
   } catch (const std::exception& e) {
     return Error{file.string() + ": cannot read the case file: " + e.what()};
   }

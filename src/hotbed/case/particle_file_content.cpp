@@ -1,10 +1,9 @@
 #include "hotbed/case/particle_file_content.h"
 
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <system_error>
 
+#include "hotbed/core/file_text.h"
 #include "hotbed/core/sha256.h"
 #include "hotbed/core/utf8.h"
 
@@ -27,11 +26,9 @@ Status embed_particle_file(v1::CaseSpec& spec, const std::filesystem::path& base
     return refuse("\"" + path.string() + "\" holds " + std::to_string(size) +
                   " bytes, more than a job can carry (" + std::to_string(max_bytes) +
                   " bytes; gRPC messages stop at 4 MiB)");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) return refuse("cannot read \"" + path.string() + "\"");
-  const std::string content = text.str();
+  const auto read = read_file_text(path);
+  if (!read) return refuse("cannot read \"" + path.string() + "\"");
+  const std::string& content = *read;
   if (content.empty()) return refuse("\"" + path.string() + "\" is empty");
   if (const auto bad = first_invalid_utf8(content))
     return refuse("\"" + path.string() + "\" is not UTF-8 text (byte " + std::to_string(*bad) +
