@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "hotbed/core/constants.h"
+#include "hotbed/core/open_top.h"
 #include "hotbed/core/vec3.h"
 #include "hotbed/gas/gas_field.h"
 #include "hotbed/gas/gas_grid.h"
@@ -75,7 +76,7 @@ inline LinearWeights1D linear_weights_1d(double coordinate, double h, int n, dou
 }
 
 /// True when height z [m] lies above the grid's outlet, outside the gas.
-inline bool above_gas(const gas::GasGrid& g, double z) { return z > g.height; }
+inline bool above_gas(const gas::GasGrid& g, double z) { return above_outlet(z, g.height); }
 
 /// CIC weights of the point (x, z) [m] onto the cell centres of `g`.
 CellWeights deposit_weights(const gas::GasGrid& g, double x, double z);

@@ -15,12 +15,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "hotbed/core/open_top.h"
 #include "hotbed/sim/simulation_state.h"
 
 namespace hotbed::sim {
-
-/// True when a sphere or body centre at height z [m] has left the bed of height `outlet` [m].
-inline bool above_outlet(double z, double outlet) { return z > outlet; }
 
 /// Takes the spheres above `outlet` [m] out of `s`: particles, bodies, per-sphere wall
 /// history, body members; appends their records to s.elutriated. Returns new_of_old (one entry
