@@ -68,9 +68,11 @@ if report rotation -- p110 p110_frozen; then
   keep rotation fig3_agglomerate_count fig8_rotation_agglomerates
 fi
 # Fig. 9: the same comparison on the preheated bed whose bridges wait for the gas.
-if report preheated_rotation -- p110_preheated_delayed p110_preheated_delayed_frozen; then
+if report preheated_rotation --snapshot-times 6,12,20 -- \
+     p110_preheated_delayed p110_preheated_delayed_frozen; then
   keep preheated_rotation fig7_fluidization fig9_preheated_rotation
   keep preheated_rotation fig3_agglomerate_count fig9_preheated_rotation_agglomerates
+  keep preheated_rotation fig1_snapshots_p110_preheated_delayed fig9_preheated_snapshots
 fi
 
 # The time-step check (docs/paper.md §2): 4e-6 s and 2e-6 s against 5e-7 s, with the seeds.
