@@ -29,6 +29,7 @@ sim::SimulationState stepped_state(const params::CaseParams& p) {
   for (int k = 0; k < 20000; ++k) stepper.step(s);
   s.frames_written = 7;
   s.snapshots_written = 2;
+  for (int k = 0; k < 60; ++k) stats::add_frame(s.pressure_window, 0.2 + 0.01 * k, 1.0 + 0.001 * k);
   return s;
 }
 
@@ -73,6 +74,10 @@ TEST(Checkpoint, RoundTripRestoresEveryField) {
   EXPECT_EQ(back.pairs.touching, s.pairs.touching);
   EXPECT_EQ(back.wall_shear, s.wall_shear);
   EXPECT_EQ(back.wall_touching, s.wall_touching);
+  ASSERT_FALSE(s.pressure_window.time.empty());
+  EXPECT_EQ(back.pressure_window.time, s.pressure_window.time);
+  EXPECT_EQ(back.pressure_window.ratio, s.pressure_window.ratio);
+  EXPECT_EQ(back.pressure_window.since, s.pressure_window.since);
   // The stepped state really has contact history to carry.
   std::size_t touching = 0;
   for (auto t : s.wall_touching) touching += t;

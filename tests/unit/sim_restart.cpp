@@ -128,6 +128,39 @@ TEST(Restart, WithGasEqualsTheUninterruptedRunBitForBit) {
   EXPECT_EQ(read<double>(ra, "/profiles/voidage"), read<double>(rb, "/profiles/voidage"));
 }
 
+// Past half a second of gas the defluidization index reads the spread of ΔP over the last
+// 0.5 s (stats/pressure_spread.h): the split run stops with a full window, which the
+// checkpoint must carry for the resumed run's index to equal the uninterrupted one.
+TEST(Restart, CarriesThePressureWindowOfTheDefluidizationIndex) {
+  auto at = [](double duration) {
+    params::CaseParams p = small_gas_case(duration);
+    p.numerics.dem_time_step = 2e-6;
+    p.output.stats_interval = 0.01;
+    p.output.snapshot_interval = 0.0;
+    p.output.checkpoint_interval = 0.0;
+    return p;
+  };
+  const fs::path whole = fresh_dir("window_whole"), split = fresh_dir("window_split");
+  ASSERT_TRUE(run_case(at(0.65), whole).ok());
+  ASSERT_TRUE(run_case(at(0.549), split).ok());  // stops on the frame at 0.55 s
+  const auto window = read<double>(split / "checkpoint.h5", "/pressure_window/time");
+  ASSERT_GE(window.size(), 50u) << "half a second of frames every 0.01 s";
+  EXPECT_GT(window.back() - window.front(), 0.48);
+  auto resumed = run_case(at(0.65), split, split / "checkpoint.h5");
+  ASSERT_TRUE(resumed.ok()) << resumed.error().to_string();
+  const auto a = read<double>(whole / "results.h5", "/timeseries/defluidization_index");
+  const auto b = read<double>(split / "results.h5", "/timeseries/defluidization_index");
+  ASSERT_EQ(a.size(), 67u);  // every 0.01 s from 0 to 0.65 s, and the end at 0.651 s
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+    EXPECT_TRUE(a[k] == b[k] || (std::isnan(a[k]) && std::isnan(b[k]))) << k;
+  // The window at the end reaches back across the restart.
+  for (const char* field : {"/pressure_window/time", "/pressure_window/ratio"})
+    EXPECT_EQ(read<double>(whole / "checkpoint.h5", field),
+              read<double>(split / "checkpoint.h5", field))
+        << field;
+}
+
 // The same bed hot (spheres at 130 °C, gas at 140 °C: μ_p of order 1e5 Pa s) with heat and
 // bridges judged continuously, and the glued body of small_case: at the split, 7.5 ms after
 // gas-on, bridges are growing in many contacts and an agglomerate exists, so the restart must

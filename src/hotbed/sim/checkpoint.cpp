@@ -154,6 +154,26 @@ Result<std::size_t> length_of(const Hdf5File& file, const std::string& path) {
   return dims->empty() ? std::size_t{0} : static_cast<std::size_t>((*dims)[0]);
 }
 
+// Checkpoints written before the pressure window existed resume with an empty one, which
+// fills again in kSpreadWindow.
+Status read_pressure_window(const Hdf5File& f, stats::PressureWindow& w) {
+  w = {};
+  if (!f.exists("/pressure_window/time")) return {};
+  auto time = f.read<double>("/pressure_window/time");
+  auto ratio = f.read<double>("/pressure_window/ratio");
+  auto since = f.read_attribute<double>("/", "pressure_window_since");
+  for (const Error* e : {time.ok() ? nullptr : &time.error(), ratio.ok() ? nullptr : &ratio.error(),
+                         since.ok() ? nullptr : &since.error()})
+    if (e) return *e;
+  if (time->size() != ratio->size())
+    return Error{"inconsistent checkpoint (pressure window: " + std::to_string(time->size()) +
+                 " times, " + std::to_string(ratio->size()) + " ratios)"};
+  w.time = std::move(*time);
+  w.ratio = std::move(*ratio);
+  w.since = *since;
+  return {};
+}
+
 }  // namespace
 
 Status write_checkpoint(const std::filesystem::path& path, SimulationState& state,
@@ -179,6 +199,7 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.set_attribute("/", "merge_energy_loss", state.merge_energy_loss),
           f.set_attribute("/", "sintered_pairs", state.sintered_pairs),
           f.set_attribute("/", "alarm_armed", static_cast<std::int64_t>(state.alarm_armed)),
+          f.set_attribute("/", "pressure_window_since", state.pressure_window.since),
           f.set_attribute("/", "energy_inflow_j", state.energy_ledger.inflow_j),
           f.set_attribute("/", "energy_outflow_j", state.energy_ledger.outflow_j),
           f.set_attribute("/", "energy_to_particles_j", state.energy_ledger.to_particles_j),
@@ -198,6 +219,8 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.write("/pending/ended_contact_times",
                   std::span<const double>(state.ended_contact_times)),
           f.write("/pending/judged_repulsion", std::span<const double>(state.judged_repulsion)),
+          f.write("/pressure_window/time", std::span<const double>(state.pressure_window.time)),
+          f.write("/pressure_window/ratio", std::span<const double>(state.pressure_window.ratio)),
           write_elutriated(f, state.elutriated), write_gas(f, state)})
       if (!s.ok()) return s;
     if (Status s = f.close(); !s.ok()) return s;
@@ -304,6 +327,7 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
     if (!values.ok()) return values.error();
     *target = std::move(*values);
   }
+  if (Status s = read_pressure_window(f, state.pressure_window); !s.ok()) return s.error();
   auto elutriated = read_elutriated(f);
   if (!elutriated.ok()) return elutriated.error();
   state.elutriated = std::move(*elutriated);

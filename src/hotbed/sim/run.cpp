@@ -245,6 +245,7 @@ Status Runner::start_from_state() {
   state_.merge_energy_loss = 0.0;
   state_.sintered_pairs = 0;
   state_.alarm_armed = true;
+  state_.pressure_window = {};
   state_.ended_contact_times.clear();
   state_.judged_repulsion.clear();
   state_.energy_ledger = {};
@@ -286,7 +287,9 @@ Status Runner::emit_frame() {
   f.elutriated_mass = elutriated_mass(state_);
   if (gas_) f.gas_outlet_temperature = stats::gas_outlet_temperature(state_.gas);
   if (f.bed && gas_flows() && state_.step > schedule_.settle_steps) {
-    f.defluidization = stats::defluidization(state_.particles, state_.gas.grid, *f.bed);
+    stats::add_frame(state_.pressure_window, state_.time, f.bed->pressure_drop_ratio);
+    f.defluidization = stats::defluidization(state_.particles, state_.gas.grid, *f.bed,
+                                             stats::pressure_spread(state_.pressure_window));
     const double gas_time =
         static_cast<double>(state_.step - schedule_.settle_steps) * p_.numerics.dem_time_step;
     if (gas_time >= stats::kAlarmGrace) watch_defluidization(*f.defluidization);

@@ -7,7 +7,9 @@
 //                        kOverloadStart, clamp((ΔP/(W/A) − 1.25)/0.75, 0, 1): the gas pushes
 //                        through a bed it cannot lift, as through a fixed bed above Umf (a bed
 //                        glued by its bridges; a bubbling bed stays within ±25 % of W/A)
-//   no_bubbles           clamp(1 − bubble_fraction/kBubblingFraction, 0, 1): bubbles stop
+//   no_bubbles           clamp(1 − bubble_fraction/kBubblingFraction, 0, 1): bubbles stop;
+//                        or, when larger, still_pressure (stats/pressure_spread.h): the
+//                        pressure has stopped fluctuating, so what voids remain do not move
 //   immobile_bottom      mass share of the spheres in the bottom layer (centres below two cell
 //                        rows, 6 mm in the paper's grid) slower than kImmobileSpeed
 //   agglomerated_bottom  mass share of the bottom layer's spheres that belong to agglomerates
@@ -17,6 +19,8 @@
 // fallen below kAlarmRearm (a hysteresis, so a noisy index raises one alarm, not many). None is
 // raised in the first kAlarmGrace of gas flow: a packed bed at gas-on reads as a held one
 // (ΔP above its weight, no bubbles) until the gas has lifted it, 10–20 ms in the demo bed.
+
+#include <optional>
 
 #include "hotbed/gas/gas_field.h"
 #include "hotbed/particles/particle_store.h"
@@ -35,13 +39,16 @@ inline constexpr double kAlarmGrace = 0.05;  ///< gas flow before the alarm is w
 struct Defluidization {
   double support_loss = 0.0;
   double no_bubbles = 0.0;
+  double still_pressure = 0.0;  ///< 0 until the pressure window is full
   double immobile_bottom = 0.0;
   double agglomerated_bottom = 0.0;
   double index = 0.0;
 };
 
-/// The indicators and the index from a frame's bed statistics (ΔP must be finite: gas on).
+/// The indicators and the index from a frame's bed statistics (ΔP must be finite: gas on) and
+/// the spread of ΔP/(W/A) over the last kSpreadWindow, when known.
 Defluidization defluidization(const particles::ParticleStore& p, const gas::GasGrid& grid,
-                              const BedStats& bed);
+                              const BedStats& bed,
+                              std::optional<double> pressure_spread = std::nullopt);
 
 }  // namespace hotbed::stats
