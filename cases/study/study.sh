@@ -28,7 +28,6 @@ p110_seed2|paper_110C.json|seed=2 numerics.duration_s=2
 p110_seed3|paper_110C.json|seed=3 numerics.duration_s=2
 p110_seed4|paper_110C.json|seed=4 numerics.duration_s=2
 p110_dt05|paper_110C.json|numerics.dem_time_step_s=5e-7 numerics.duration_s=2
-p110_dt05_seed2|paper_110C.json|seed=2 numerics.dem_time_step_s=5e-7 numerics.duration_s=2
 p110_dt2|paper_110C.json|numerics.dem_time_step_s=2e-6 numerics.duration_s=2
 p130_preheated|paper_130C.json|PREHEATED=403.15 numerics.duration_s=2
 p110_preheated_delayed|paper_110C.json|PREHEATED=383.15 bridges.start_delay_s=0.25 numerics.duration_s=20
