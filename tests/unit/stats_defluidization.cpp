@@ -1,8 +1,9 @@
 // Defluidization index: 0 for a carried, bubbling, moving bed, 1 for a defluidized one; each
-// indicator moves it by a quarter.
+// indicator moves it by a quarter; a still pressure counts as no bubbles.
 #include <gtest/gtest.h>
 
 #include "hotbed/stats/defluidization.h"
+#include "hotbed/stats/pressure_spread.h"
 
 using namespace hotbed;
 
@@ -67,4 +68,24 @@ TEST(Defluidization, EachIndicatorCountsAQuarter) {
   // Half the bubbling fraction: half the indicator.
   EXPECT_NEAR(stats::defluidization(bed(0.2, false), grid(), bed_stats(1.0, 0.025)).no_bubbles, 0.5,
               1e-12);
+}
+
+TEST(Defluidization, AStillPressureCountsAsNoBubblesWhereAVoidRemains) {
+  // A locked bed around a void that no longer moves: 5 % of the cells are void (a bubbling
+  // bed's share, so the bubble fraction alone says "bubbling"), but the pressure is still.
+  const auto locked = bed_stats(0.9, stats::kBubblingFraction);
+  const auto alone = stats::defluidization(bed(0.2, false), grid(), locked);
+  EXPECT_DOUBLE_EQ(alone.no_bubbles, 0.0);
+  const auto still = stats::defluidization(bed(0.2, false), grid(), locked, 0.0);
+  EXPECT_DOUBLE_EQ(still.still_pressure, 1.0);
+  EXPECT_DOUBLE_EQ(still.no_bubbles, 1.0);
+  EXPECT_NEAR(still.index - alone.index, 0.25, 1e-12);
+  // A bubbling bed's fluctuating pressure changes nothing.
+  const auto bubbling = stats::defluidization(bed(0.2, false), grid(), locked, 0.05);
+  EXPECT_DOUBLE_EQ(bubbling.no_bubbles, 0.0);
+  EXPECT_DOUBLE_EQ(bubbling.index, alone.index);
+  // With fewer bubbles than that, the larger of the two indicators counts.
+  const auto few = stats::defluidization(bed(0.2, false), grid(),
+                                         bed_stats(0.9, 0.25 * stats::kBubblingFraction), 0.008);
+  EXPECT_NEAR(few.no_bubbles, 0.75, 1e-12);
 }
