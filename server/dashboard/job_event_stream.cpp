@@ -93,7 +93,7 @@ std::optional<std::string> JobEventStream::next() {
 
     // Nothing new. The store marks a job terminal just before it stores (then publishes) the
     // terminal state change, and the hub closes the job's stream after that: until then, or
-    // for kTerminalGrace for a job that ended before this server started, more may come.
+    // for kTerminalEventGrace for a job that ended before this server started, more may come.
     auto job = store_.find(job_id_);
     if (!job) return std::nullopt;  // deleted
     std::chrono::steady_clock::duration wait = kHeartbeat;
@@ -101,14 +101,14 @@ std::optional<std::string> JobEventStream::next() {
       const auto now = std::chrono::steady_clock::now();
       if (!terminal_seen_) terminal_seen_ = now;
       const auto waited = now - *terminal_seen_;
-      if (hub_.closed(job_id_) || waited >= kTerminalGrace) {
+      if (hub_.closed(job_id_) || waited >= kTerminalEventGrace) {
         chunk = read_events();  // what was stored before the close
         if (!chunk) return std::nullopt;
         if (ended_) return chunk;
         ended_ = true;
         return *chunk + "event: end\ndata: {}\n\n";
       }
-      wait = kTerminalGrace - waited;
+      wait = kTerminalEventGrace - waited;
     }
     std::unique_lock lock(mutex_);
     changed_.wait_for(lock, wait, [&] { return cancelled_ || wakeups_ != seen; });

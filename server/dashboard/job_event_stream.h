@@ -16,6 +16,7 @@
 #include <string>
 
 #include "hotbed/v1/service.pb.h"
+#include "server/events/job_transition.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
 
@@ -24,9 +25,6 @@ namespace hotbed::server {
 class JobEventStream {
  public:
   static constexpr auto kHeartbeat = std::chrono::seconds(10);
-  /// How long a job found terminal in the store may still take to store its last event, when
-  /// the hub does not say it has (a job that ended before this server started).
-  static constexpr auto kTerminalGrace = std::chrono::seconds(1);
   /// Events per chunk.
   static constexpr int kBatch = 128;
 

@@ -4,6 +4,7 @@
 // closes when the new state is terminal. For the writers outside the in-process workers: the
 // Slurm executor and the service that takes remote workers' reports.
 
+#include <chrono>
 #include <optional>
 #include <string>
 
@@ -12,6 +13,11 @@
 #include "server/stream/stream_hub.h"
 
 namespace hotbed::server {
+
+/// How long a job may read terminal in the store without its terminal StateChange stored
+/// before a stream of its events ends anyway (the writer stores the transition, then the
+/// event; the hub closes the job once the event is published, which ends a stream at once).
+inline constexpr auto kTerminalEventGrace = std::chrono::milliseconds(1000);
 
 /// Stores and publishes the StateChange event `from` → `to` (nothing else).
 void record_state_event(JobStore& store, StreamHub& hub, const std::string& id,

@@ -2,15 +2,12 @@
 
 #include <google/protobuf/util/time_util.h>
 
+#include "server/events/job_transition.h"
 #include "server/service/job_convert.h"
 #include "server/service/rich_status.h"
 
 namespace hotbed::server {
 namespace {
-
-// How long a job may read terminal in the store without its terminal StateChange stored
-// before the stream ends anyway (the worker writes both, one after the other).
-constexpr auto kTerminalGrace = std::chrono::milliseconds(1000);
 
 class FailedWatch : public grpc::ServerWriteReactor<v1::JobEvent> {
  public:
@@ -153,12 +150,12 @@ void WatchReactor::pump() {
             } else if (terminal) {
               const auto now = Clock::now();
               if (!terminal_seen_) terminal_seen_ = now;
-              if (now - *terminal_seen_ >= kTerminalGrace) {
+              if (now - *terminal_seen_ >= kTerminalEventGrace) {
                 status_ = grpc::Status::OK;
                 action = Action::kFinish;
               } else {
                 std::weak_ptr<WatchReactor> weak = weak_from_this();
-                ctx_.runner.post_after(kTerminalGrace, [weak] {
+                ctx_.runner.post_after(kTerminalEventGrace, [weak] {
                   if (auto r = weak.lock()) r->pump();
                 });
               }

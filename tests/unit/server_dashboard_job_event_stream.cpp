@@ -107,7 +107,7 @@ TEST_F(JobEventStreamTest, AJobThatEndedBeforeTheServerStartedEndsAfterItsEvents
   JobEventStream after(*store_, fresh, id_, 3);
   const std::string tail = drain(after);
   EXPECT_EQ(tail, "event: end\ndata: {}\n\n");
-  EXPECT_LT(steady_clock::now() - start, JobEventStream::kTerminalGrace + std::chrono::seconds(2));
+  EXPECT_LT(steady_clock::now() - start, kTerminalEventGrace + std::chrono::seconds(2));
 }
 
 TEST_F(JobEventStreamTest, ADeletedJobEndsTheStreamAtOnce) {
@@ -117,7 +117,7 @@ TEST_F(JobEventStreamTest, ADeletedJobEndsTheStreamAtOnce) {
   ASSERT_TRUE(store_->remove("alice", id_).ok());
   const auto start = steady_clock::now();
   EXPECT_FALSE(stream.next());
-  EXPECT_LT(steady_clock::now() - start, JobEventStream::kTerminalGrace);
+  EXPECT_LT(steady_clock::now() - start, kTerminalEventGrace);
 }
 
 }  // namespace
