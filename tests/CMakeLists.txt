@@ -163,8 +163,8 @@ set_tests_properties(unit.python_install_as_documented PROPERTIES LABELS unit TI
 # function with wide instructions would break the binary on older CPUs).
 set(isa_objects "")
 foreach(isa baseline avx2 avx512)
-  if(TARGET hotbed_pair_batch_${isa})
-    list(APPEND isa_objects $<TARGET_OBJECTS:hotbed_pair_batch_${isa}>)
+  if(TARGET hotbed_isa_kernels_${isa})
+    list(APPEND isa_objects $<TARGET_OBJECTS:hotbed_isa_kernels_${isa}>)
   endif()
 endforeach()
 add_test(NAME unit.isa_objects_are_self_contained

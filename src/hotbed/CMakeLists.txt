@@ -50,8 +50,9 @@ file(READ ${calibration_bed_csv} calibration_bed)
 configure_file(sim/calibration_bed.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/calibration_bed.cpp @ONLY)
 target_sources(hotbed_sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/calibration_bed.cpp)
 
-# The batched contact kernel (sim/pair_batch.h), built once per instruction set and chosen at
-# run time: the same binary runs on any x86-64 and uses AVX2 or AVX-512 where the CPU has them.
+# The vector kernels (sim/isa.h: the batched contacts of sim/pair_batch.h, the plate walls of
+# sim/plate_walls.h), built once per instruction set and chosen at run time: the same binary
+# runs on any x86-64 and uses AVX2 or AVX-512 where the CPU has them.
 # HOTBED_ISA forces one (a CPU without it then cannot run the binary).
 set(HOTBED_ISA "auto" CACHE STRING "Batched contact kernel: auto, baseline, avx2 or avx512")
 set_property(CACHE HOTBED_ISA PROPERTY STRINGS auto baseline avx2 avx512)
@@ -66,12 +67,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(hotbed_isa_flags_avx512 -march=x86-64-v4 -mprefer-vector-width=512)
 endif()
 foreach(isa ${hotbed_isas})
-  add_library(hotbed_pair_batch_${isa} OBJECT sim/isa/pair_batch_kernel.cpp)
-  target_link_libraries(hotbed_pair_batch_${isa} PRIVATE hotbed_base)
-  target_compile_definitions(hotbed_pair_batch_${isa} PRIVATE HOTBED_ISA_NAMESPACE=${isa})
-  target_compile_options(hotbed_pair_batch_${isa} PRIVATE ${hotbed_isa_flags_${isa}}
+  add_library(hotbed_isa_kernels_${isa} OBJECT sim/isa/pair_batch_kernel.cpp
+                                               sim/isa/plate_wall_kernel.cpp)
+  target_link_libraries(hotbed_isa_kernels_${isa} PRIVATE hotbed_base)
+  target_compile_definitions(hotbed_isa_kernels_${isa} PRIVATE HOTBED_ISA_NAMESPACE=${isa})
+  target_compile_options(hotbed_isa_kernels_${isa} PRIVATE ${hotbed_isa_flags_${isa}}
                          -fno-math-errno -fno-trapping-math)
-  target_sources(hotbed_sim PRIVATE $<TARGET_OBJECTS:hotbed_pair_batch_${isa}>)
+  target_sources(hotbed_sim PRIVATE $<TARGET_OBJECTS:hotbed_isa_kernels_${isa}>)
   string(TOUPPER ${isa} isa_upper)
   target_compile_definitions(hotbed_sim PRIVATE HOTBED_HAVE_${isa_upper})
 endforeach()

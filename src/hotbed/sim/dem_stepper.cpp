@@ -9,6 +9,7 @@
 #include "hotbed/contact/contact_law_builder.h"
 #include "hotbed/neighbor/spatial_order.h"
 #include "hotbed/sim/elutriation.h"
+#include "hotbed/sim/thread_share.h"
 
 namespace hotbed::sim {
 
@@ -50,7 +51,8 @@ DemStepper::DemStepper(const params::CaseParams& p, int threads)
       threads_(std::max(1, threads)),
       force_buffers_(threads_ - 1),
       torque_buffers_(threads_ - 1),
-      batch_kernel_(pair_batch_kernel(isa_)) {
+      batch_kernel_(pair_batch_kernel(isa_)),
+      plate_kernel_(plate_wall_kernel(isa_)) {
   // An unknown or incompatible law was refused by params::validate(); the default remains.
   (void)contact::choose_law(p.contact, law_);
   if (coefficients_.materials() == 1) uniform_ = &coefficients_.pair(0, 0);
@@ -439,24 +441,49 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick,
   const int ranges = static_cast<int>(ranges_.size());
   const int main_end = ranges > 0 ? ranges_[0].j_end : 0;
   const double half = 0.5 * dt_;
-#pragma omp parallel for schedule(static) num_threads(team_)
-  for (int i = 0; i < n; ++i) {
-    // Range 0 wrote into the store itself up to its j_end; the others into their buffers.
-    Vec3 f = i < main_end ? p.force[i] : Vec3::Zero();
-    Vec3 tq = i < main_end ? p.torque[i] : Vec3::Zero();
-    for (int r = 1; r < ranges; ++r) {
-      if (i < ranges_[r].begin || i >= ranges_[r].j_end) continue;
-      f += force_buffers_[r - 1][i];
-      tq += torque_buffers_[r - 1][i];
+  // The plates as one pass each where one coefficient set serves every sphere (plate_walls.h).
+  const bool plate_passes = coefficients_.materials() == 1;
+#pragma omp parallel num_threads(team_)
+  {
+    // Each pass touches only the thread's own spheres: no barrier between them. Per sphere the
+    // sums come in the order of the one-sphere-at-a-time loop: pairs, each wall, gravity.
+    const ThreadShare share = thread_share(n);
+    for (int i = share.begin; i < share.end; ++i) {
+      // Range 0 wrote into the store itself up to its j_end; the others into their buffers.
+      Vec3 f = i < main_end ? p.force[i] : Vec3::Zero();
+      Vec3 tq = i < main_end ? p.torque[i] : Vec3::Zero();
+      for (int r = 1; r < ranges; ++r) {
+        if (i < ranges_[r].begin || i >= ranges_[r].j_end) continue;
+        f += force_buffers_[r - 1][i];
+        tq += torque_buffers_[r - 1][i];
+      }
+      p.force[i] = f;
+      p.torque[i] = tq;
     }
-    add_wall_forces<Law>(s, i, f, tq);
-    add_scaled(f, p.mass[i], gravity_);
-    p.force[i] = f;
-    p.torque[i] = tq;
-    // Free spheres take their second half kick here; members wait for their body.
-    if (kick && !forcing && p.body[i] < 0) {
-      add_scaled(p.velocity[i], half / p.mass[i], f);
-      add_scaled(p.angular_velocity[i], half / p.inertia[i], tq);
+    const PlateSpheres spheres{p.position.data()->data(),
+                               p.velocity.data()->data(),
+                               p.angular_velocity.data()->data(),
+                               p.radius.data(),
+                               wall_damping_.data(),
+                               p.force.data()->data(),
+                               p.torque.data()->data(),
+                               s.wall_shear.data()->data(),
+                               s.wall_touching.data(),
+                               share.begin,
+                               share.end};
+    for (int w = 0; w < walls_.count; ++w) {
+      if (plate_passes && walls_.walls[w].axis == 1)
+        plate_kernel_(law_, coefficients_.wall(0), walls_.walls[w], walls_.slot[w], spheres, dt_);
+      else
+        add_wall_forces<Law>(s, w, share.begin, share.end);
+    }
+    for (int i = share.begin; i < share.end; ++i) {
+      add_scaled(p.force[i], p.mass[i], gravity_);
+      // Free spheres take their second half kick here; members wait for their body.
+      if (kick && !forcing && p.body[i] < 0) {
+        add_scaled(p.velocity[i], half / p.mass[i], p.force[i]);
+        add_scaled(p.angular_velocity[i], half / p.inertia[i], p.torque[i]);
+      }
     }
   }
   if (forcing) {
@@ -482,14 +509,14 @@ void DemStepper::kick_free_spheres(SimulationState& s) {
 }
 
 template <typename Law>
-void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const {
-  const auto& p = s.particles;
-  const double r = p.radius[i];
-  const contact::PairCoefficients& c = coefficients_.wall(p.material[i]);
-  for (int w = 0; w < walls_.count; ++w) {
-    const contact::Wall& wall = walls_.walls[w];
+void DemStepper::add_wall_forces(SimulationState& s, int w, int begin, int end) const {
+  auto& p = s.particles;
+  const contact::Wall& wall = walls_.walls[w];
+  const int axis = wall.axis;
+  for (int i = begin; i < end; ++i) {
     const std::size_t slot = static_cast<std::size_t>(i) * contact::kWallSlots + walls_.slot[w];
-    const double overlap = contact::wall_overlap(wall, p.position[i][wall.axis], r);
+    const double r = p.radius[i];
+    const double overlap = contact::wall_overlap(wall, p.position[i][axis], r);
     if (overlap <= 0.0) {
       if (s.wall_touching[slot]) {
         s.wall_shear[slot] = Vec3::Zero();
@@ -497,11 +524,14 @@ void DemStepper::add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) c
       }
       continue;
     }
+    const contact::PairCoefficients& c = coefficients_.wall(p.material[i]);
     const Vec3& v = p.velocity[i];
     const Vec3& omega = p.angular_velocity[i];
     Vec3& shear = s.wall_shear[slot];
+    Vec3& f = p.force[i];
+    Vec3& tq = p.torque[i];
     const double damping = wall_damping_[i];
-    switch (wall.axis) {
+    switch (axis) {
       case 0:
         contact::plane_contact<Law, 0>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear,
                                        f, tq);

@@ -25,6 +25,7 @@
 #include "hotbed/sim/bridge_contacts.h"
 #include "hotbed/sim/contact_hooks.h"
 #include "hotbed/sim/pair_batch.h"
+#include "hotbed/sim/plate_walls.h"
 #include "hotbed/sim/simulation_state.h"
 
 namespace hotbed::sim {
@@ -63,7 +64,7 @@ class DemStepper {
   double time_step() const { return dt_; }
   /// Whether bodies rotate (agglomerates.frozen_rotation).
   bodies::BodyRotation rotation() const { return rotation_; }
-  /// The instruction set of the batched contact kernel (pair_batch.h).
+  /// The instruction set of the vector kernels (isa.h).
   Isa isa() const { return isa_; }
   int threads() const { return threads_; }
 
@@ -114,8 +115,11 @@ class DemStepper {
   void finish_forces_and_integrate(SimulationState& s, bool kick, ParticleForcing* forcing);
   /// The second half kick of the free spheres.
   void kick_free_spheres(SimulationState& s);
+  /// Adds the contacts of spheres [begin, end) with wall w of the set, one sphere at a time
+  /// (the side walls and the distributor, which few spheres touch; all walls with several
+  /// materials).
   template <typename Law>
-  void add_wall_forces(SimulationState& s, int i, Vec3& f, Vec3& tq) const;
+  void add_wall_forces(SimulationState& s, int w, int begin, int end) const;
   /// Damping constants of every list entry and of every sphere against the walls
   /// (Law::Damping::pair_constant), recomputed after each list build.
   template <typename Law>
@@ -149,6 +153,7 @@ class DemStepper {
   std::vector<ContactEvents> events_;
   std::vector<PairBatch> batches_;    ///< one per range
   PairBatchKernel batch_kernel_;      ///< for the ISA chosen at construction
+  PlateWallKernel plate_kernel_;      ///< likewise
   std::vector<double> pair_damping_;  ///< per list entry
   std::vector<double> wall_damping_;  ///< per sphere
   std::int64_t damping_list_builds_ = -1;

@@ -9,13 +9,13 @@
 // the same order as before, so results do not depend on the batch or on the instruction set.
 //
 // The kernel is compiled once per instruction set (sim/isa/pair_batch_kernel.cpp) and chosen
-// at run time from what the CPU has, or forced by the CMake option HOTBED_ISA.
+// at run time from what the CPU has, or forced by the CMake option HOTBED_ISA (isa.h).
 
 #include <cstdint>
-#include <string_view>
 
 #include "hotbed/contact/law_registry.h"
 #include "hotbed/contact/pair_coefficients.h"
+#include "hotbed/sim/isa.h"
 
 namespace hotbed::sim {
 
@@ -40,19 +40,10 @@ struct PairBatch {
   alignas(64) double t_jx[kCapacity], t_jy[kCapacity], t_jz[kCapacity];
 };
 
-/// The instruction sets the batch kernel is built for.
-enum class Isa { kBaseline, kAvx2, kAvx512 };
-
-std::string_view isa_name(Isa isa);
-
 /// Evaluates contacts [0, n) of `batch` under the law with the coefficients `c` (one material
 /// pair for the whole batch) and DEM step dt [s].
 using PairBatchKernel = void (*)(const contact::LawChoice& law, const contact::PairCoefficients& c,
                                  PairBatch& batch, int n, double dt);
-
-/// The ISA the kernel runs with: HOTBED_ISA when the build forces one, else the widest this CPU
-/// supports among those built.
-Isa selected_isa();
 
 /// The kernel compiled for `isa` (the baseline one where `isa` was not built).
 PairBatchKernel pair_batch_kernel(Isa isa);
