@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   WallTimer timer;
   for (long k = 0; k < steps; ++k) stepper.step(s);
   const double seconds = timer.seconds();
-  const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.wall_touching, 2);
+  const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.walls, 2);
   const double n = static_cast<double>(s.particles.size());
   std::printf("hotbed %s %d %.0f\n", phase.c_str(), threads, n * steps / seconds);
   std::fprintf(

@@ -68,7 +68,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 endif()
 foreach(isa ${hotbed_isas})
   add_library(hotbed_isa_kernels_${isa} OBJECT sim/isa/pair_batch_kernel.cpp
-                                               sim/isa/plate_wall_kernel.cpp)
+                                               sim/isa/plate_wall_kernel.cpp
+                                               sim/isa/sphere_pass_kernel.cpp)
   target_link_libraries(hotbed_isa_kernels_${isa} PRIVATE hotbed_base)
   target_compile_definitions(hotbed_isa_kernels_${isa} PRIVATE HOTBED_ISA_NAMESPACE=${isa})
   target_compile_options(hotbed_isa_kernels_${isa} PRIVATE ${hotbed_isa_flags_${isa}}

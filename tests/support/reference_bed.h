@@ -41,7 +41,7 @@ inline SettledBed settle_reference_bed(double dt, double duration, double fill_h
   }
   const double n = static_cast<double>(s.particles.size());
   bed.height = 2.0 * z_sum / n;
-  const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.wall_touching, 2);
+  const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.walls, 2);
   bed.kinetic_energy = frame.kinetic_energy;
   bed.contacts_per_sphere = 2.0 * static_cast<double>(frame.contacts) / n;
   return bed;

@@ -200,8 +200,9 @@ TEST(Merge, MergedBodyCarriesThePartsForces) {
   Vec3 force = Vec3::Zero();
   Vec3 torque = Vec3::Zero();
   for (std::size_t k = 0; k < p.size(); ++k) {
-    force += p.force[k];
-    torque += (p.position[k] - b.position[0]).cross(p.force[k]) + p.torque[k];
+    const Vec3 f = p.force[k];
+    force += f;
+    torque += (p.position[k] - b.position[0]).cross(f) + p.torque[k].value();
   }
   EXPECT_LE((b.force[0] - force).norm(), kRoundOff * force.norm());
   EXPECT_LE((b.torque[0] - torque).norm(), kRoundOff * torque.norm());

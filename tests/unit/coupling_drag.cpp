@@ -197,9 +197,7 @@ particles::ParticleStore random_bed(std::uint64_t seed, int n) {
   return p;
 }
 
-void zero_forces(particles::ParticleStore& p) {
-  for (auto& f : p.force) f.setZero();
-}
+void zero_forces(particles::ParticleStore& p) { p.force.assign(p.size(), Vec3::Zero()); }
 
 }  // namespace
 
@@ -232,7 +230,8 @@ TEST(DragCoupling, SubStepsUseTheFrozenCoefficientWithTheCurrentVelocity) {
   DragCoupling c(g, kRho, kMu, params::DragModel::kHuilinGidaspow, 0.3);
   c.freeze(f, p);
   const std::vector<double> frozen = p.drag_coefficient;
-  for (auto& v : p.velocity) v = 0.5 * v + Vec3(0.0, 0.0, 0.2);  // the spheres moved on
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.velocity[i] = 0.5 * p.velocity[i] + Vec3(0.0, 0.0, 0.2);  // the spheres moved on
   zero_forces(p);
   c.add_drag(p, 1e-6);
   EXPECT_EQ(p.drag_coefficient, frozen) << "a sub-step does not re-evaluate the drag law";
@@ -324,7 +323,8 @@ TEST(DragCoupling, ExchangeTakesTheSubStepMeanVelocity) {
   const double dt1 = 1e-7, dt2 = 3e-7;
   const std::vector<Vec3> v1 = a.velocity;
   c.add_drag(a, dt1);
-  for (auto& v : a.velocity) v = -0.5 * v + Vec3(0.0, 0.0, 0.05);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    a.velocity[i] = -0.5 * a.velocity[i] + Vec3(0.0, 0.0, 0.05);
   for (std::size_t i = 0; i < a.size(); ++i)
     mean.velocity[i] = (dt1 * v1[i] + dt2 * a.velocity[i]) / (dt1 + dt2);
   c.add_drag(a, dt2);

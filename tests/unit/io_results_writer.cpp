@@ -375,8 +375,8 @@ TEST_F(ResultsWriterTest, SnapshotsHaveTheContractNamesTypesAndShapes) {
   EXPECT_EQ(file.dimensions(g + "/radius").value(), (Dims{5}));
   EXPECT_EQ(file.dimensions(g + "/temperature").value(), (Dims{5}));
   EXPECT_EQ(file.dimensions(g + "/body").value(), (Dims{5}));
-  EXPECT_EQ(file.read<Vec3>(g + "/position").value(), p.position);
-  EXPECT_EQ(file.read<Vec3>(g + "/velocity").value(), p.velocity);
+  EXPECT_EQ(file.read<Vec3>(g + "/position").value(), p.position.to_vectors());
+  EXPECT_EQ(file.read<Vec3>(g + "/velocity").value(), p.velocity.to_vectors());
   EXPECT_EQ(file.read<double>(g + "/radius").value(), p.radius);
   EXPECT_EQ(file.read<double>(g + "/temperature").value(), p.temperature);
   EXPECT_EQ(file.read<std::int32_t>(g + "/body").value(),
@@ -390,7 +390,8 @@ TEST_F(ResultsWriterTest, BadSnapshotsAreErrors) {
   const auto too_big = writer.write_snapshot(1'000'000, 0.0, p);
   ASSERT_FALSE(too_big.ok());
   EXPECT_NE(too_big.error().message.find("1000000"), std::string::npos);
-  hotbed::io::SnapshotData uneven{p.position, p.velocity, p.radius, p.temperature, {}};
+  const std::vector<Vec3> x = p.position, v = p.velocity;
+  hotbed::io::SnapshotData uneven{x, v, p.radius, p.temperature, {}};
   const auto uneven_status = writer.write_snapshot(0, 0.0, uneven);
   ASSERT_FALSE(uneven_status.ok());
   EXPECT_NE(uneven_status.error().message.find("/snapshots/000000"), std::string::npos);

@@ -88,7 +88,9 @@ TEST(VerletList, EqualsBruteForceThroughManyRebuilds) {
   int rebuilds = 0;
   for (int step = 0; step < 400; ++step) {
     for (std::size_t i = 0; i < c.x.size(); ++i) c.x[i] += 4e-6 * drift[i];
-    if (list.needs_rebuild(c.x)) {
+    hotbed::Vec3Column positions;
+    positions.assign(std::span<const Vec3>(c.x));
+    if (list.needs_rebuild(positions)) {
       list.build(c.x, c.r);
       ++rebuilds;
       ASSERT_EQ(listed_pairs(list), as_set(brute_force_pairs(c.x, c.r, skin))) << "step " << step;

@@ -72,18 +72,16 @@ TEST(Checkpoint, RoundTripRestoresEveryField) {
   EXPECT_EQ(back.neighbors.neighbors(), s.neighbors.neighbors());
   EXPECT_EQ(back.pairs.shear, s.pairs.shear);
   EXPECT_EQ(back.pairs.touching, s.pairs.touching);
-  EXPECT_EQ(back.wall_shear, s.wall_shear);
-  EXPECT_EQ(back.wall_touching, s.wall_touching);
+  EXPECT_EQ(back.walls.shear, s.walls.shear);
+  EXPECT_EQ(back.walls.touching, s.walls.touching);
   ASSERT_FALSE(s.pressure_window.time.empty());
   EXPECT_EQ(back.pressure_window.time, s.pressure_window.time);
   EXPECT_EQ(back.pressure_window.ratio, s.pressure_window.ratio);
   EXPECT_EQ(back.pressure_window.since, s.pressure_window.since);
   // The stepped state really has contact history to carry.
-  std::size_t touching = 0;
-  for (auto t : s.wall_touching) touching += t;
-  EXPECT_GE(touching, 1u);
+  EXPECT_GE(s.walls.contacts(), 1);
   double shear = 0.0;
-  for (const Vec3& d : s.wall_shear) shear += d.norm();
+  for (const Vec3& d : s.walls.shear_by_sphere()) shear += d.norm();
   EXPECT_GT(shear, 0.0);
 }
 

@@ -111,7 +111,7 @@ TEST(CostModel, CalibrationBedIsPackedLikeThePapersBed) {
   DemStepper stepper(p, 1);
   stepper.prepare(s);
   for (int k = 0; k < 100; ++k) stepper.step(s);
-  const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.wall_touching, 2);
+  const auto frame = stats::compute_frame_stats(s.particles, s.pairs, s.walls, 2);
   const double n = static_cast<double>(s.particles.size());
   EXPECT_EQ(n, 2000);
   EXPECT_NEAR(2.0 * frame.contacts / n, 3.1, 0.3);

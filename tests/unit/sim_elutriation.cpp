@@ -31,7 +31,7 @@ sim::SimulationState six_spheres() {
   s.reset_wall_history();
   for (std::size_t k = 0; k < 6; ++k)
     for (int w = 0; w < contact::kWallSlots; ++w)
-      s.wall_shear[k * contact::kWallSlots + w] = Vec3::Constant(static_cast<double>(k));
+      s.walls.shear[w][k] = Vec3::Constant(static_cast<double>(k));
   EXPECT_TRUE(bodies::merge(s.bodies, s.particles, 2, 3).ok());
   EXPECT_TRUE(bodies::merge(s.bodies, s.particles, 4, 5).ok());
   s.time = 1.25;
@@ -55,8 +55,8 @@ TEST(Elutriation, FreeSpheresAndBodiesAboveTheOutletLeaveWhole) {
   EXPECT_EQ(s.particles.body, (std::vector<std::int32_t>{-1, 0, 0}));
   EXPECT_TRUE(s.bodies.check(s.particles).ok());
   for (std::size_t k = 0; k < 3; ++k)  // each survivor keeps its own wall history
-    EXPECT_EQ(s.wall_shear[k * contact::kWallSlots].x(), static_cast<double>(s.particles.id[k]));
-  EXPECT_EQ(s.wall_shear.size(), 3u * contact::kWallSlots);
+    EXPECT_EQ(s.walls.shear[0][k].x(), static_cast<double>(s.particles.id[k]));
+  EXPECT_EQ(s.walls.spheres(), 3u);
 
   ASSERT_EQ(s.elutriated.size(), 3u);
   double mass_left = 0.0;

@@ -29,8 +29,12 @@ struct PlainVec2 {
   }
 };
 
-inline PlainVec2 operator+(const PlainVec2& a, const PlainVec2& b) { return {a.x + b.x, a.y + b.y}; }
-inline PlainVec2 operator-(const PlainVec2& a, const PlainVec2& b) { return {a.x - b.x, a.y - b.y}; }
+inline PlainVec2 operator+(const PlainVec2& a, const PlainVec2& b) {
+  return {a.x + b.x, a.y + b.y};
+}
+inline PlainVec2 operator-(const PlainVec2& a, const PlainVec2& b) {
+  return {a.x - b.x, a.y - b.y};
+}
 inline PlainVec2 operator*(double s, const PlainVec2& a) { return {s * a.x, s * a.y}; }
 inline PlainVec2 operator*(const PlainVec2& a, double s) { return {a.x * s, a.y * s}; }
 

@@ -287,9 +287,11 @@ Status ResultsWriter::append_profile(std::string_view name, std::span<const doub
 
 Status ResultsWriter::write_snapshot(int index, double time_s,
                                      const particles::ParticleStore& particles) {
-  return write_snapshot(index, time_s,
-                        SnapshotData{particles.position, particles.velocity, particles.radius,
-                                     particles.temperature, particles.body});
+  // The file holds whole vectors per sphere (n × 3), the store one array per component.
+  const std::vector<Vec3> position = particles.position, velocity = particles.velocity;
+  return write_snapshot(
+      index, time_s,
+      SnapshotData{position, velocity, particles.radius, particles.temperature, particles.body});
 }
 
 Status ResultsWriter::write_snapshot(int index, double time_s, const SnapshotData& data) {

@@ -50,11 +50,11 @@ void VerletList::build(std::span<const Vec3> positions, std::span<const double> 
     std::int64_t k = offsets_[i];
     for_each_neighbor(grid, positions, radii, skin_, i, [&](int j) { neighbors_[k++] = j; });
   }
-  x_build_.assign(positions.begin(), positions.end());
+  x_build_.assign(positions);
   ++builds_;
 }
 
-bool VerletList::needs_rebuild(std::span<const Vec3> positions) const {
+bool VerletList::needs_rebuild(const Vec3Column& positions) const {
   if (x_build_.size() != positions.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
   const int n = static_cast<int>(positions.size());

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hotbed/core/vec3.h"
+#include "hotbed/core/vec3_column.h"
 
 namespace hotbed::neighbor {
 
@@ -24,7 +25,7 @@ class VerletList {
   void build(std::span<const Vec3> positions, std::span<const double> radii);
 
   /// True when some sphere moved more than skin/2 since the last build (or there was none).
-  bool needs_rebuild(std::span<const Vec3> positions) const;
+  bool needs_rebuild(const Vec3Column& positions) const;
 
   /// Neighbours j > i of sphere i.
   std::span<const std::int32_t> neighbors_of(int i) const {
@@ -40,7 +41,8 @@ class VerletList {
   // The whole state, for checkpoints: restoring it reproduces the run bit for bit.
   std::vector<std::int64_t>& offsets() { return offsets_; }
   std::vector<std::int32_t>& neighbors() { return neighbors_; }
-  std::vector<Vec3>& positions_at_build() { return x_build_; }
+  Vec3Column& positions_at_build() { return x_build_; }
+  const Vec3Column& positions_at_build() const { return x_build_; }
   const std::vector<std::int64_t>& offsets() const { return offsets_; }
   const std::vector<std::int32_t>& neighbors() const { return neighbors_; }
 
@@ -49,7 +51,7 @@ class VerletList {
   double skin_;
   std::vector<std::int64_t> offsets_;
   std::vector<std::int32_t> neighbors_;
-  std::vector<Vec3> x_build_;
+  Vec3Column x_build_;
   std::int64_t builds_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "hotbed/particles/particle_store.h"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "hotbed/core/constants.h"
 
@@ -59,11 +60,21 @@ void ParticleStore::permute(std::span<const std::int32_t> old_of_new) {
 
 void ParticleStore::select(std::span<const std::int32_t> old_of_new) {
   const std::size_t kept = old_of_new.size();
-  for_each_field([&](const char*, auto field) {
-    using T = typename decltype(field)::element_type;
-    std::vector<T> selected(kept);
+  const auto select_into = [&](auto& field, auto& selected) {
     for (std::size_t k = 0; k < kept; ++k) selected[k] = field[old_of_new[k]];
     std::copy(selected.begin(), selected.end(), field.begin());
+  };
+  for_each_field([&](const char*, auto&& field) {
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, Vec3Column>) {
+      for (Column* c : {&field.x, &field.y, &field.z}) {
+        Column selected(kept);
+        select_into(*c, selected);
+      }
+    } else {
+      using T = typename std::remove_cvref_t<decltype(field)>::element_type;
+      std::vector<T> selected(kept);
+      select_into(field, selected);
+    }
   });
   resize(kept);  // drops the tail, which held copies
 }

@@ -1,5 +1,7 @@
 #pragma once
-// Structure-of-arrays store of the spheres. The engine reorders the spheres in memory now and
+// Structure-of-arrays store of the spheres: one array per scalar field and three per vector
+// field (core/vec3_column.h: x, y and z each contiguous and aligned), the layout the kernels
+// load with vector instructions. The engine reorders the spheres in memory now and
 // then (spatial sorting, so that neighbours share cache lines and threads own compact slabs);
 // `id` is the identity that never changes: the sphere's index in the order the case created
 // it. Outputs are written in id order.
@@ -20,16 +22,17 @@
 #include <vector>
 
 #include "hotbed/core/vec3.h"
+#include "hotbed/core/vec3_column.h"
 
 namespace hotbed::particles {
 
 class ParticleStore {
  public:
-  std::vector<Vec3> position;
-  std::vector<Vec3> velocity;
-  std::vector<Vec3> angular_velocity;
-  std::vector<Vec3> force;
-  std::vector<Vec3> torque;
+  Vec3Column position;
+  Vec3Column velocity;
+  Vec3Column angular_velocity;
+  Vec3Column force;
+  Vec3Column torque;
   std::vector<double> radius;
   std::vector<double> mass;
   std::vector<double> inertia;
@@ -37,8 +40,8 @@ class ParticleStore {
   std::vector<std::int32_t> material;
   std::vector<std::int32_t> body;
   std::vector<std::int32_t> id;
-  std::vector<Vec3> gas_velocity;
-  std::vector<Vec3> velocity_sum;
+  Vec3Column gas_velocity;
+  Vec3Column velocity_sum;
   std::vector<double> drag_coefficient;
   std::vector<double> heat_coefficient;
   std::vector<double> gas_temperature;
@@ -50,17 +53,18 @@ class ParticleStore {
   std::size_t add(const Vec3& x, const Vec3& v, const Vec3& w, double r, double density,
                   double temperature_k, int material_index);
 
-  /// Calls visit(name, span) for every vector field, then visit(name, span) for every scalar
-  /// double field, then for every int32 field. Writers and checkpoints iterate this list.
+  /// Calls visit(name, column) for every vector field (a Vec3Column), then visit(name, span)
+  /// for every scalar double field, then for every int32 field. Writers and checkpoints
+  /// iterate this list.
   template <typename Visitor>
   void for_each_field(Visitor&& visit) {
-    visit("position", std::span<Vec3>(position));
-    visit("velocity", std::span<Vec3>(velocity));
-    visit("angular_velocity", std::span<Vec3>(angular_velocity));
-    visit("force", std::span<Vec3>(force));
-    visit("torque", std::span<Vec3>(torque));
-    visit("gas_velocity", std::span<Vec3>(gas_velocity));
-    visit("velocity_sum", std::span<Vec3>(velocity_sum));
+    visit("position", position);
+    visit("velocity", velocity);
+    visit("angular_velocity", angular_velocity);
+    visit("force", force);
+    visit("torque", torque);
+    visit("gas_velocity", gas_velocity);
+    visit("velocity_sum", velocity_sum);
     visit("radius", std::span<double>(radius));
     visit("mass", std::span<double>(mass));
     visit("inertia", std::span<double>(inertia));

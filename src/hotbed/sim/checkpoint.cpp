@@ -28,9 +28,15 @@ auto as_storable(std::span<T> s) {
 template <typename Store>
 Status write_fields(Hdf5File& file, const std::string& group, Store& store) {
   Status status;
-  store.for_each_field([&](std::string_view name, auto span) {
+  store.for_each_field([&](std::string_view name, auto&& field) {
     if (!status.ok()) return;
-    status = file.write(group + "/" + std::string(name), as_storable(span));
+    const std::string path = group + "/" + std::string(name);
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, Vec3Column>) {
+      const std::vector<Vec3> vectors = field;  // stored n × 3, as before the columns
+      status = file.write(path, std::span<const Vec3>(vectors));
+    } else {
+      status = file.write(path, as_storable(field));
+    }
   });
   return status;
 }
@@ -38,10 +44,8 @@ Status write_fields(Hdf5File& file, const std::string& group, Store& store) {
 template <typename Store>
 Status read_fields(const Hdf5File& file, const std::string& group, Store& store) {
   Status status;
-  store.for_each_field([&](std::string_view name, auto span) {
-    if (!status.ok()) return;
+  const auto read_span = [&](const std::string& path, auto span) {
     using Element = typename decltype(span)::element_type;
-    const std::string path = group + "/" + std::string(name);
     if constexpr (std::is_same_v<Element, Eigen::Vector4d>) {
       auto data = file.read<double>(path);
       if (!data.ok()) {
@@ -68,6 +72,17 @@ Status read_fields(const Hdf5File& file, const std::string& group, Store& store)
         return;
       }
       std::copy(data->begin(), data->end(), span.begin());
+    }
+  };
+  store.for_each_field([&](std::string_view name, auto&& field) {
+    if (!status.ok()) return;
+    const std::string path = group + "/" + std::string(name);
+    if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, Vec3Column>) {
+      std::vector<Vec3> vectors(field.size());
+      read_span(path, std::span<Vec3>(vectors));
+      if (status.ok()) field.assign(std::span<const Vec3>(vectors));
+    } else {
+      read_span(path, field);
     }
   });
   return status;
@@ -213,9 +228,10 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.write("/neighbors/neighbors",
                   std::span<const std::int32_t>(state.neighbors.neighbors())),
           f.write("/neighbors/positions_at_build",
-                  std::span<const Vec3>(state.neighbors.positions_at_build())),
-          f.write("/walls/shear", std::span<const Vec3>(state.wall_shear)),
-          f.write("/walls/touching", std::span<const std::uint8_t>(state.wall_touching)),
+                  std::span<const Vec3>(state.neighbors.positions_at_build().to_vectors())),
+          f.write("/walls/shear", std::span<const Vec3>(state.walls.shear_by_sphere())),
+          f.write("/walls/touching",
+                  std::span<const std::uint8_t>(state.walls.touching_by_sphere())),
           f.write("/pending/ended_contact_times",
                   std::span<const double>(state.ended_contact_times)),
           f.write("/pending/judged_repulsion", std::span<const double>(state.judged_repulsion)),
@@ -312,13 +328,12 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
     if (e) return *e;
   state.neighbors.offsets() = std::move(*offsets);
   state.neighbors.neighbors() = std::move(*neighbors);
-  state.neighbors.positions_at_build() = std::move(*x_build);
-  state.wall_shear = std::move(*wall_shear);
-  state.wall_touching = std::move(*wall_touching);
+  state.neighbors.positions_at_build().assign(std::span<const Vec3>(*x_build));
   if (state.neighbors.offsets().size() != *n + 1 ||
       static_cast<std::size_t>(state.neighbors.entries()) != *n_pairs ||
-      state.wall_shear.size() != *n * contact::kWallSlots)
+      wall_shear->size() != *n * contact::kWallSlots || wall_touching->size() != wall_shear->size())
     return Error{path.string() + ": inconsistent checkpoint (list, history and particles differ)"};
+  state.walls.assign_by_sphere(*wall_shear, *wall_touching);
   if (Status s = state.bodies.check(state.particles); !s.ok()) return s.error();
   if (Status s = read_gas(f, state); !s.ok()) return s.error();
   for (auto [name, target] : {std::pair{"/pending/ended_contact_times", &state.ended_contact_times},

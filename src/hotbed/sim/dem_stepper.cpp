@@ -26,16 +26,31 @@ int range_begin(const neighbor::VerletList& list, int t, int threads) {
                           offsets.begin());
 }
 
+}  // namespace
+
 // A pair's force on i (j gets its negative) and the torques about each centre.
-inline void add_pair_force(Vec3* force, Vec3* torque, int i, int j, const Vec3& f,
-                           const Vec3& torque_i, const Vec3& torque_j) {
-  force[i] += f;
-  force[j] -= f;
-  torque[i] += torque_i;
-  torque[j] += torque_j;
+inline void DemStepper::ForceSink::add(int i, int j, const Vec3& f, const Vec3& torque_i,
+                                       const Vec3& torque_j) const {
+  fx[i] += f[0];
+  fy[i] += f[1];
+  fz[i] += f[2];
+  fx[j] -= f[0];
+  fy[j] -= f[1];
+  fz[j] -= f[2];
+  tx[i] += torque_i[0];
+  ty[i] += torque_i[1];
+  tz[i] += torque_i[2];
+  tx[j] += torque_j[0];
+  ty[j] += torque_j[1];
+  tz[j] += torque_j[2];
 }
 
-}  // namespace
+DemStepper::ForceSink DemStepper::ForceSink::of(Vec3Column& force, Vec3Column& torque) {
+  return {force.x.data(),  force.y.data(),  force.z.data(),
+          torque.x.data(), torque.y.data(), torque.z.data()};
+}
+
+namespace {}  // namespace
 
 DemStepper::DemStepper(const params::CaseParams& p, int threads)
     : isa_(selected_isa()),
@@ -52,7 +67,8 @@ DemStepper::DemStepper(const params::CaseParams& p, int threads)
       force_buffers_(threads_ - 1),
       torque_buffers_(threads_ - 1),
       batch_kernel_(pair_batch_kernel(isa_)),
-      plate_kernel_(plate_wall_kernel(isa_)) {
+      plate_kernel_(plate_wall_kernel(isa_)),
+      sphere_kernels_(sphere_pass_kernels(isa_)) {
   // An unknown or incompatible law was refused by params::validate(); the default remains.
   (void)contact::choose_law(p.contact, law_);
   if (coefficients_.materials() == 1) uniform_ = &coefficients_.pair(0, 0);
@@ -65,18 +81,19 @@ int DemStepper::threads_for(std::size_t particles, int requested) {
 
 void DemStepper::prepare(SimulationState& s) {
   team_ = threads_for(s.particles.size(), threads_);
-  if (s.wall_shear.size() != s.particles.size() * contact::kWallSlots) s.reset_wall_history();
+  if (s.walls.spheres() != s.particles.size()) s.reset_wall_history();
   sort_spatially(s);
-  s.neighbors.build(s.particles.position, s.particles.radius);
+  s.neighbors.build(s.particles.position.to_vectors(), s.particles.radius);
   s.pairs.reset(static_cast<std::size_t>(s.neighbors.entries()));
   // The forces of the initial positions start the first half kick; evaluating them must not
   // advance the contact history (the tangential displacement and the contact time).
-  const std::vector<Vec3> pair_shear = s.pairs.shear, wall_shear = s.wall_shear;
+  const std::vector<Vec3> pair_shear = s.pairs.shear;
+  const contact::WallHistory walls = s.walls;
   const std::vector<double> contact_time = s.pairs.contact_time;
   contact::with_law(law_, [&](auto law) { compute_forces<decltype(law)>(s); });
   s.pairs.shear = pair_shear;
   s.pairs.contact_time = contact_time;
-  s.wall_shear = wall_shear;
+  s.walls = walls;
 }
 
 Status DemStepper::step(SimulationState& s, ParticleForcing* forcing, bool bridging) {
@@ -137,27 +154,25 @@ Status DemStepper::finish_bridges(SimulationState& s) {
 bool DemStepper::integrate_first_half(SimulationState& s) {
   auto& p = s.particles;
   const int n = static_cast<int>(p.size());
-  const double half = 0.5 * dt_;
   const auto& x_build = s.neighbors.positions_at_build();
-  const double limit2 = 0.25 * s.neighbors.skin() * s.neighbors.skin();
   const double outlet = box_hi_.z();
   bool moved_far = x_build.size() != p.size();
-  // The displacement check of the Verlet list rides along with the drift.
-#pragma omp parallel for schedule(static) num_threads(team_) reduction(|| : moved_far)
-  for (int i = 0; i < n; ++i) {
-    // Through locals: the skin check must not reload a position just stored component by
-    // component (a store-forwarding stall that cost a third of this loop).
-    Vec3 x = p.position[i];
-    if (p.body[i] < 0) {  // members move with their body below
-      Vec3 v = p.velocity[i];
-      add_scaled(v, half / p.mass[i], p.force[i]);
-      add_scaled(x, dt_, v);
-      p.velocity[i] = v;
-      p.position[i] = x;
-      add_scaled(p.angular_velocity[i], half / p.inertia[i], p.torque[i]);
-      moved_far = moved_far || above_outlet(x.z(), outlet);  // it leaves at the rebuild
+  if (!moved_far) {
+    // The displacement check of the Verlet list rides along with the drift.
+    const SphereColumns columns = SphereColumns::of(p);
+    const DriftCheck check{x_build.x.data(), x_build.y.data(), x_build.z.data(),
+                           0.25 * s.neighbors.skin() * s.neighbors.skin(), outlet};
+#pragma omp parallel num_threads(team_) reduction(|| : moved_far)
+    {
+      const ThreadShare share = thread_share(n);
+      moved_far = sphere_kernels_.first_half(columns, check, share.begin, share.end, dt_);
     }
-    moved_far = moved_far || (x - x_build[i]).squaredNorm() > limit2;
+  } else {
+    // No list to check against (before the first build): drift only.
+    const SphereColumns columns = SphereColumns::of(p);
+    const DriftCheck none{p.position.x.data(), p.position.y.data(), p.position.z.data(), 1e300,
+                          1e300};
+    sphere_kernels_.first_half(columns, none, 0, n, dt_);
   }
   if (s.bodies.size() > 0) {
     bodies::initial_integrate(s.bodies, p, dt_, rotation_);
@@ -179,7 +194,7 @@ void DemStepper::rebuild_neighbors(SimulationState& s) {
     for (std::int32_t& k : new_of_old)
       if (k >= 0) k = sorted[static_cast<std::size_t>(k)];
   }
-  s.neighbors.build(s.particles.position, s.particles.radius);
+  s.neighbors.build(s.particles.position.to_vectors(), s.particles.radius);
   s.pairs.remap(old_offsets, old_neighbors, new_of_old, s.neighbors);
 }
 
@@ -187,11 +202,11 @@ std::vector<std::int32_t> DemStepper::sort_spatially(SimulationState& s) const {
   auto& p = s.particles;
   double r_max = 0.0;
   for (double r : p.radius) r_max = std::max(r_max, r);
-  const std::vector<std::int32_t> old_of_new =
-      neighbor::spatial_order(p.position, box_lo_, box_hi_, 2.0 * r_max + s.neighbors.skin());
+  const std::vector<std::int32_t> old_of_new = neighbor::spatial_order(
+      p.position.to_vectors(), box_lo_, box_hi_, 2.0 * r_max + s.neighbors.skin());
   const std::vector<std::int32_t> new_of_old = neighbor::invert_permutation(old_of_new);
   p.permute(old_of_new);
-  s.reorder_wall_history(old_of_new);  // per-sphere wall history moves with its sphere
+  s.walls.reorder(old_of_new);  // per-sphere wall history moves with its sphere
   for (auto& member : s.bodies.member_particle) member = new_of_old[member];
   return new_of_old;
 }
@@ -273,27 +288,30 @@ void DemStepper::pair_loop(SimulationState& s, MakeHooks make_hooks) {
 #pragma omp parallel for schedule(static, 1) num_threads(team_)
   for (int r = 0; r < ranges; ++r) {
     const ForceRange range = ranges_[r];
-    Vec3* force = r == 0 ? p.force.data() : force_buffers_[r - 1].data();
-    Vec3* torque = r == 0 ? p.torque.data() : torque_buffers_[r - 1].data();
+    const ForceSink sink = r == 0 ? ForceSink::of(p.force, p.torque)
+                                  : ForceSink::of(force_buffers_[r - 1], torque_buffers_[r - 1]);
     events_[r].clear();
     auto hooks = make_hooks(events_[r]);
-    std::fill(force + range.begin, force + range.j_end, Vec3::Zero());
-    std::fill(torque + range.begin, torque + range.j_end, Vec3::Zero());
+    for (double* c : {sink.fx, sink.fy, sink.fz, sink.tx, sink.ty, sink.tz})
+      std::fill(c + range.begin, c + range.j_end, 0.0);
     if (uniform_)
-      range_batched(s, range, hooks, force, torque, batches_[r]);
+      range_batched(s, range, hooks, sink, batches_[r]);
     else
-      range_one_by_one<Law>(s, range, hooks, force, torque);
+      range_one_by_one<Law>(s, range, hooks, sink);
   }
 }
 
 template <typename Sphere, typename Touching, typename Opened>
 void DemStepper::walk_range(SimulationState& s, const ForceRange& range, Sphere sphere,
                             Touching touching, Opened opened) {
-  auto& p = s.particles;
+  const auto& p = s.particles;
   const auto& list = s.neighbors;
   auto& h = s.pairs;
+  const double* x = p.position.x.data();
+  const double* y = p.position.y.data();
+  const double* z = p.position.z.data();
   for (int i = range.begin; i < range.end; ++i) {
-    const Vec3 xi = p.position[i];
+    const double xi = x[i], yi = y[i], zi = z[i];
     const double ri = p.radius[i];
     const int body_i = p.body[i];
     sphere(i);
@@ -302,7 +320,7 @@ void DemStepper::walk_range(SimulationState& s, const ForceRange& range, Sphere 
     for (std::size_t m = 0; m < neighbors.size(); ++m) {
       const int j = neighbors[m];
       const std::int64_t k = first + static_cast<std::int64_t>(m);
-      const Vec3 d = p.position[j] - xi;
+      const Vec3 d(x[j] - xi, y[j] - yi, z[j] - zi);
       const double sum_r = ri + p.radius[j];
       const double dist2 = d.squaredNorm();
       const bool same_body = body_i >= 0 && body_i == p.body[j];
@@ -320,8 +338,8 @@ void DemStepper::walk_range(SimulationState& s, const ForceRange& range, Sphere 
 
 template <typename Law, typename Hooks>
 void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, Hooks& hooks,
-                                  Vec3* force, Vec3* torque) {
-  auto& p = s.particles;
+                                  const ForceSink& sink) {
+  const auto& p = s.particles;
   auto& h = s.pairs;
   const double* damping = pair_damping_.data();
   const auto touching = [&](int i, int j, std::int64_t k, const Vec3& d, double sum_r,
@@ -340,7 +358,7 @@ void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, H
     h.contact_time[k] += dt_;
     // A bridge pulls i towards j (the normal points from i to j).
     const Vec3 f = f_c.force_on_i + hooks.on_contact(h, k, i, j, overlap, c, r_eff) * normal;
-    add_pair_force(force, torque, i, j, f, f_c.torque_on_i, f_c.torque_on_j);
+    sink.add(i, j, f, f_c.torque_on_i, f_c.torque_on_j);
   };
   const auto opened = [&](int i, int j, std::int64_t k) {
     hooks.on_open(h, k, i, j, pair_coefficients(p.material[i], p.material[j]),
@@ -353,8 +371,8 @@ void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, H
 
 template <typename Hooks>
 void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks,
-                               Vec3* force, Vec3* torque, PairBatch& b) {
-  auto& p = s.particles;
+                               const ForceSink& sink, PairBatch& b) {
+  const auto& p = s.particles;
   auto& h = s.pairs;
   const double* damping = pair_damping_.data();
   const contact::PairCoefficients& c = *uniform_;
@@ -384,16 +402,22 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
       const Vec3 normal(b.nx[t], b.ny[t], b.nz[t]);
       const Vec3 f = Vec3(b.fx[t], b.fy[t], b.fz[t]) +
                      hooks.on_contact(h, e.k, e.i, e.j, b.overlap[t], c, b.r_eff[t]) * normal;
-      add_pair_force(force, torque, e.i, e.j, f, Vec3(b.t_ix[t], b.t_iy[t], b.t_iz[t]),
-                     Vec3(b.t_jx[t], b.t_jy[t], b.t_jz[t]));
+      sink.add(e.i, e.j, f, Vec3(b.t_ix[t], b.t_iy[t], b.t_iz[t]),
+               Vec3(b.t_jx[t], b.t_jy[t], b.t_jz[t]));
     }
     n_pending = n_batch = 0;
   };
   // Sphere i's velocities, loaded once for all its entries.
-  Vec3 vi = Vec3::Zero(), wi = Vec3::Zero();
+  double vi[3] = {0.0, 0.0, 0.0}, wi[3] = {0.0, 0.0, 0.0};
+  const Vec3Column& v = p.velocity;
+  const Vec3Column& w = p.angular_velocity;
   const auto sphere = [&](int i) {
-    vi = p.velocity[i];
-    wi = p.angular_velocity[i];
+    vi[0] = v.x[i];
+    vi[1] = v.y[i];
+    vi[2] = v.z[i];
+    wi[0] = w.x[i];
+    wi[1] = w.y[i];
+    wi[2] = w.z[i];
   };
   const auto touching = [&](int i, int j, std::int64_t k, const Vec3& d, double sum_r, double) {
     const int t = n_batch++;
@@ -406,17 +430,15 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
     b.v_ix[t] = vi[0];
     b.v_iy[t] = vi[1];
     b.v_iz[t] = vi[2];
-    const Vec3& vj = p.velocity[j];
-    b.v_jx[t] = vj[0];
-    b.v_jy[t] = vj[1];
-    b.v_jz[t] = vj[2];
+    b.v_jx[t] = v.x[j];
+    b.v_jy[t] = v.y[j];
+    b.v_jz[t] = v.z[j];
     b.w_ix[t] = wi[0];
     b.w_iy[t] = wi[1];
     b.w_iz[t] = wi[2];
-    const Vec3& wj = p.angular_velocity[j];
-    b.w_jx[t] = wj[0];
-    b.w_jy[t] = wj[1];
-    b.w_jz[t] = wj[2];
+    b.w_jx[t] = w.x[j];
+    b.w_jy[t] = w.y[j];
+    b.w_jz[t] = w.z[j];
     b.damping[t] = damping[k];
     const Vec3& shear = h.shear[k];
     b.sx[t] = shear[0];
@@ -440,51 +462,45 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick,
   const int n = static_cast<int>(p.size());
   const int ranges = static_cast<int>(ranges_.size());
   const int main_end = ranges > 0 ? ranges_[0].j_end : 0;
-  const double half = 0.5 * dt_;
   // The plates as one pass each where one coefficient set serves every sphere (plate_walls.h).
   const bool plate_passes = coefficients_.materials() == 1;
+  const SphereColumns columns = SphereColumns::of(p);
 #pragma omp parallel num_threads(team_)
   {
     // Each pass touches only the thread's own spheres: no barrier between them. Per sphere the
     // sums come in the order of the one-sphere-at-a-time loop: pairs, each wall, gravity.
     const ThreadShare share = thread_share(n);
-    for (int i = share.begin; i < share.end; ++i) {
-      // Range 0 wrote into the store itself up to its j_end; the others into their buffers.
-      Vec3 f = i < main_end ? p.force[i] : Vec3::Zero();
-      Vec3 tq = i < main_end ? p.torque[i] : Vec3::Zero();
-      for (int r = 1; r < ranges; ++r) {
-        if (i < ranges_[r].begin || i >= ranges_[r].j_end) continue;
-        f += force_buffers_[r - 1][i];
-        tq += torque_buffers_[r - 1][i];
+    // Range 0 wrote into the store itself up to its j_end; the others into their buffers.
+    for (Column* c : {&p.force.x, &p.force.y, &p.force.z, &p.torque.x, &p.torque.y, &p.torque.z})
+      std::fill(c->begin() + std::max(share.begin, main_end), c->begin() + share.end, 0.0);
+    for (int r = 1; r < ranges; ++r) {
+      const int begin = std::max(share.begin, ranges_[r].begin);
+      const int end = std::min(share.end, ranges_[r].j_end);
+      for (int k = 0; k < 3; ++k) {
+        double* f = p.force.component(k);
+        double* tq = p.torque.component(k);
+        const double* bf = force_buffers_[r - 1].component(k);
+        const double* bt = torque_buffers_[r - 1].component(k);
+        for (int i = begin; i < end; ++i) {
+          f[i] += bf[i];
+          tq[i] += bt[i];
+        }
       }
-      p.force[i] = f;
-      p.torque[i] = tq;
     }
-    const PlateSpheres spheres{p.position.data()->data(),
-                               p.velocity.data()->data(),
-                               p.angular_velocity.data()->data(),
-                               p.radius.data(),
-                               wall_damping_.data(),
-                               p.force.data()->data(),
-                               p.torque.data()->data(),
-                               s.wall_shear.data()->data(),
-                               s.wall_touching.data(),
-                               share.begin,
-                               share.end};
     for (int w = 0; w < walls_.count; ++w) {
-      if (plate_passes && walls_.walls[w].axis == 1)
-        plate_kernel_(law_, coefficients_.wall(0), walls_.walls[w], walls_.slot[w], spheres, dt_);
-      else
+      if (plate_passes && walls_.walls[w].axis == 1) {
+        Vec3Column& shear = s.walls.shear[walls_.slot[w]];
+        const PlateSpheres spheres{columns,        wall_damping_.data(),
+                                   shear.x.data(), shear.y.data(),
+                                   shear.z.data(), s.walls.touching[walls_.slot[w]].data(),
+                                   share.begin,    share.end};
+        plate_kernel_(law_, coefficients_.wall(0), walls_.walls[w], spheres, dt_);
+      } else
         add_wall_forces<Law>(s, w, share.begin, share.end);
     }
-    for (int i = share.begin; i < share.end; ++i) {
-      add_scaled(p.force[i], p.mass[i], gravity_);
-      // Free spheres take their second half kick here; members wait for their body.
-      if (kick && !forcing && p.body[i] < 0) {
-        add_scaled(p.velocity[i], half / p.mass[i], p.force[i]);
-        add_scaled(p.angular_velocity[i], half / p.inertia[i], p.torque[i]);
-      }
-    }
+    // Free spheres take their second half kick here; members wait for their body.
+    sphere_kernels_.gravity_and_kick(columns, gravity_.data(), kick && !forcing, share.begin,
+                                     share.end, dt_);
   }
   if (forcing) {
     forcing->add_forces(p);
@@ -497,14 +513,12 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick,
 }
 
 void DemStepper::kick_free_spheres(SimulationState& s) {
-  auto& p = s.particles;
-  const int n = static_cast<int>(p.size());
-  const double half = 0.5 * dt_;
-#pragma omp parallel for schedule(static) num_threads(team_)
-  for (int i = 0; i < n; ++i) {
-    if (p.body[i] >= 0) continue;
-    add_scaled(p.velocity[i], half / p.mass[i], p.force[i]);
-    add_scaled(p.angular_velocity[i], half / p.inertia[i], p.torque[i]);
+  const int n = static_cast<int>(s.particles.size());
+  const SphereColumns columns = SphereColumns::of(s.particles);
+#pragma omp parallel num_threads(team_)
+  {
+    const ThreadShare share = thread_share(n);
+    sphere_kernels_.kick(columns, share.begin, share.end, dt_);
   }
 }
 
@@ -513,23 +527,22 @@ void DemStepper::add_wall_forces(SimulationState& s, int w, int begin, int end) 
   auto& p = s.particles;
   const contact::Wall& wall = walls_.walls[w];
   const int axis = wall.axis;
+  const int slot = walls_.slot[w];
+  std::vector<std::uint8_t>& touching = s.walls.touching[slot];
+  const double* c_axis = p.position.component(axis);
   for (int i = begin; i < end; ++i) {
-    const std::size_t slot = static_cast<std::size_t>(i) * contact::kWallSlots + walls_.slot[w];
     const double r = p.radius[i];
-    const double overlap = contact::wall_overlap(wall, p.position[i][axis], r);
+    const double overlap = contact::wall_overlap(wall, c_axis[i], r);
     if (overlap <= 0.0) {
-      if (s.wall_touching[slot]) {
-        s.wall_shear[slot] = Vec3::Zero();
-        s.wall_touching[slot] = 0;
-      }
+      if (touching[i]) s.walls.clear(slot, i);
       continue;
     }
     const contact::PairCoefficients& c = coefficients_.wall(p.material[i]);
-    const Vec3& v = p.velocity[i];
-    const Vec3& omega = p.angular_velocity[i];
-    Vec3& shear = s.wall_shear[slot];
-    Vec3& f = p.force[i];
-    Vec3& tq = p.torque[i];
+    const Vec3 v = p.velocity[i];
+    const Vec3 omega = p.angular_velocity[i];
+    Vec3 shear = s.walls.shear[slot][i];
+    Vec3 f = p.force[i];
+    Vec3 tq = p.torque[i];
     const double damping = wall_damping_[i];
     switch (axis) {
       case 0:
@@ -545,7 +558,10 @@ void DemStepper::add_wall_forces(SimulationState& s, int w, int begin, int end) 
                                        f, tq);
         break;
     }
-    s.wall_touching[slot] = 1;
+    s.walls.shear[slot][i] = shear;
+    touching[i] = 1;
+    p.force[i] = f;
+    p.torque[i] = tq;
   }
 }
 

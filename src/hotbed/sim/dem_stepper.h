@@ -27,6 +27,7 @@
 #include "hotbed/sim/pair_batch.h"
 #include "hotbed/sim/plate_walls.h"
 #include "hotbed/sim/simulation_state.h"
+#include "hotbed/sim/sphere_passes.h"
 
 namespace hotbed::sim {
 
@@ -69,6 +70,14 @@ class DemStepper {
   int threads() const { return threads_; }
 
  private:
+  /// Where a range adds its pair forces: the store's force and torque columns (range 0) or
+  /// the range's own buffers.
+  struct ForceSink {
+    double *fx, *fy, *fz, *tx, *ty, *tz;
+    static ForceSink of(Vec3Column& force, Vec3Column& torque);
+    /// Adds a pair's force on i (j gets its negative) and the torques about each centre.
+    void add(int i, int j, const Vec3& f, const Vec3& torque_i, const Vec3& torque_j) const;
+  };
   // The half list cut into one range of spheres per thread, with equal numbers of entries.
   struct ForceRange {
     int begin = 0, end = 0;  ///< spheres i of the range
@@ -101,12 +110,12 @@ class DemStepper {
                   Opened opened);
   /// One range's contacts one at a time, any number of materials.
   template <typename Law, typename Hooks>
-  void range_one_by_one(SimulationState& s, const ForceRange& range, Hooks& hooks, Vec3* force,
-                        Vec3* torque);
+  void range_one_by_one(SimulationState& s, const ForceRange& range, Hooks& hooks,
+                        const ForceSink& sink);
   /// One range's contacts in batches of the uniform material pair.
   template <typename Hooks>
-  void range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks, Vec3* force,
-                     Vec3* torque, PairBatch& batch);
+  void range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks,
+                     const ForceSink& sink, PairBatch& batch);
   /// Hands the step's judged contacts to the state and merges the sintered pairs.
   Status finish_bridges(SimulationState& s);
   /// Sums the thread buffers, adds walls, gravity and `forcing`, and with `kick` the second
@@ -146,14 +155,15 @@ class DemStepper {
   std::int64_t ranges_list_builds_ = -1, ranges_entries_ = -1;
   int ranges_particles_ = -1;
   // Force and torque buffers of ranges 1..T−1; range 0 writes into the particle store.
-  std::vector<std::vector<Vec3>> force_buffers_;
-  std::vector<std::vector<Vec3>> torque_buffers_;
+  std::vector<Vec3Column> force_buffers_;
+  std::vector<Vec3Column> torque_buffers_;
   // What each range saw this step: contacts that ended (their duration [s]), bridges judged,
   // pairs to sinter; handed to the state in range order (deterministic).
   std::vector<ContactEvents> events_;
   std::vector<PairBatch> batches_;    ///< one per range
   PairBatchKernel batch_kernel_;      ///< for the ISA chosen at construction
   PlateWallKernel plate_kernel_;      ///< likewise
+  SpherePassKernels sphere_kernels_;  ///< likewise
   std::vector<double> pair_damping_;  ///< per list entry
   std::vector<double> wall_damping_;  ///< per sphere
   std::int64_t damping_list_builds_ = -1;

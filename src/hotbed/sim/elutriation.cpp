@@ -42,7 +42,7 @@ std::vector<std::int32_t> remove_elutriated(SimulationState& s, double outlet) {
     old_of_new.push_back(static_cast<std::int32_t>(i));
   }
   p.select(old_of_new);
-  s.reorder_wall_history(old_of_new);
+  s.walls.reorder(old_of_new);
   for (auto& member : s.bodies.member_particle) member = new_of_old[member];
   return new_of_old;
 }

@@ -5,15 +5,19 @@
 #include "hotbed/sim/isa.h"
 #include "hotbed/sim/pair_batch.h"
 #include "hotbed/sim/plate_walls.h"
+#include "hotbed/sim/sphere_passes.h"
 
 namespace hotbed::sim {
-#define HOTBED_DECLARE_KERNELS(ns)                                                            \
-  namespace ns {                                                                              \
-  void evaluate_pair_batch(const contact::LawChoice& law, const contact::PairCoefficients& c, \
-                           PairBatch& batch, int n, double dt);                               \
-  void add_plate_contacts(const contact::LawChoice& law, const contact::PairCoefficients& c,  \
-                          const contact::Wall& wall, int slot, const PlateSpheres& s,         \
-                          double dt);                                                         \
+#define HOTBED_DECLARE_KERNELS(ns)                                                                 \
+  namespace ns {                                                                                   \
+  void evaluate_pair_batch(const contact::LawChoice& law, const contact::PairCoefficients& c,      \
+                           PairBatch& batch, int n, double dt);                                    \
+  void add_plate_contacts(const contact::LawChoice& law, const contact::PairCoefficients& c,       \
+                          const contact::Wall& wall, const PlateSpheres& s, double dt);            \
+  bool first_half(const SphereColumns& c, const DriftCheck& check, int begin, int end, double dt); \
+  void gravity_and_kick(const SphereColumns& c, const double* g, bool kick, int begin, int end,    \
+                        double dt);                                                                \
+  void kick(const SphereColumns& c, int begin, int end, double dt);                                \
   }
 HOTBED_DECLARE_KERNELS(baseline)
 #ifdef HOTBED_HAVE_AVX2
@@ -64,16 +68,30 @@ Isa selected_isa() {
 #else
 #define HOTBED_AVX2_CASE(entry)
 #endif
-#define HOTBED_PICK(isa, entry)  \
-  switch (isa) {                 \
-    HOTBED_AVX512_CASE(entry)    \
-    HOTBED_AVX2_CASE(entry)      \
-    default:                     \
-      return &baseline::entry;   \
+#define HOTBED_PICK(isa, entry) \
+  switch (isa) {                \
+    HOTBED_AVX512_CASE(entry)   \
+    HOTBED_AVX2_CASE(entry)     \
+    default:                    \
+      return &baseline::entry;  \
   }
 
-PairBatchKernel pair_batch_kernel(Isa isa) { HOTBED_PICK(isa, evaluate_pair_batch) }
+PairBatchKernel pair_batch_kernel(Isa isa){HOTBED_PICK(isa, evaluate_pair_batch)}
 
-PlateWallKernel plate_wall_kernel(Isa isa) { HOTBED_PICK(isa, add_plate_contacts) }
+PlateWallKernel plate_wall_kernel(Isa isa) {
+  HOTBED_PICK(isa, add_plate_contacts)
+}
+
+namespace {
+decltype(SpherePassKernels::first_half) first_half_kernel(Isa isa) { HOTBED_PICK(isa, first_half) }
+decltype(SpherePassKernels::gravity_and_kick) gravity_kernel(Isa isa) {
+  HOTBED_PICK(isa, gravity_and_kick)
+}
+decltype(SpherePassKernels::kick) kick_kernel(Isa isa) { HOTBED_PICK(isa, kick) }
+}  // namespace
+
+SpherePassKernels sphere_pass_kernels(Isa isa) {
+  return {first_half_kernel(isa), gravity_kernel(isa), kick_kernel(isa)};
+}
 
 }  // namespace hotbed::sim

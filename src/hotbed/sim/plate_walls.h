@@ -20,30 +20,24 @@
 #include "hotbed/contact/pair_coefficients.h"
 #include "hotbed/contact/walls.h"
 #include "hotbed/sim/isa.h"
+#include "hotbed/sim/sphere_columns.h"
 
 namespace hotbed::sim {
 
-/// The spheres [begin, end) a plate pass reads and updates, as the store and the state lay
-/// them out: vectors as three consecutive doubles per sphere, the wall history as
-/// contact::kWallSlots three-vectors (and touching flags) per sphere.
+/// The spheres [begin, end) a plate pass reads and updates: the store's columns, the damping
+/// constant against the wall per sphere, and the plate's history (contact/wall_history.h).
 struct PlateSpheres {
-  const double* position = nullptr;          ///< [m], 3 per sphere
-  const double* velocity = nullptr;          ///< [m/s], 3 per sphere
-  const double* angular_velocity = nullptr;  ///< [rad/s], 3 per sphere
-  const double* radius = nullptr;            ///< [m]
+  SphereColumns c;
   const double* damping = nullptr;  ///< Law::Damping::pair_constant against the wall, per sphere
-  double* force = nullptr;          ///< [N], 3 per sphere, added to
-  double* torque = nullptr;         ///< [N m], 3 per sphere, added to
-  double* wall_shear = nullptr;     ///< [m] (or [N]), 3 per sphere and wall slot
-  std::uint8_t* wall_touching = nullptr;  ///< 1 per sphere and wall slot
+  double *shear_x = nullptr, *shear_y = nullptr, *shear_z = nullptr;  ///< [m] (or [N])
+  std::uint8_t* touching = nullptr;                                   ///< 1 while touching
   int begin = 0, end = 0;
 };
 
-/// Adds the contacts of spheres [s.begin, s.end) with the plate `wall` (axis 1), whose history
-/// is slot `slot`, under the law with coefficients `c`; DEM step dt [s].
+/// Adds the contacts of spheres [s.begin, s.end) with the plate `wall` (axis 1) under the law
+/// with coefficients `c`; DEM step dt [s].
 using PlateWallKernel = void (*)(const contact::LawChoice& law, const contact::PairCoefficients& c,
-                                 const contact::Wall& wall, int slot, const PlateSpheres& s,
-                                 double dt);
+                                 const contact::Wall& wall, const PlateSpheres& s, double dt);
 
 /// The kernel compiled for `isa` (the baseline one where `isa` was not built).
 PlateWallKernel plate_wall_kernel(Isa isa);

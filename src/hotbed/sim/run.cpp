@@ -276,8 +276,8 @@ Status Runner::start_from_state() {
 }
 
 Status Runner::emit_frame() {
-  stats::FrameStats f = stats::compute_frame_stats(
-      state_.particles, state_.pairs, state_.wall_touching, p_.output.agglomerate_size_bins);
+  stats::FrameStats f = stats::compute_frame_stats(state_.particles, state_.pairs, state_.walls,
+                                                   p_.output.agglomerate_size_bins);
   f.time = state_.time;
   f.step = state_.step;
   f.phase = phase();

@@ -8,7 +8,7 @@
 
 #include "hotbed/bodies/body_store.h"
 #include "hotbed/contact/pair_history.h"
-#include "hotbed/contact/walls.h"
+#include "hotbed/contact/wall_history.h"
 #include "hotbed/core/vec3.h"
 #include "hotbed/energy/gas_energy_solver.h"
 #include "hotbed/gas/gas_field.h"
@@ -23,15 +23,14 @@ struct SimulationState {
   particles::ParticleStore particles;
   bodies::BodyStore bodies;
   neighbor::VerletList neighbors;
-  contact::PairHistory pairs;               ///< aligned with neighbors' entries
-  std::vector<Vec3> wall_shear;             ///< δt per sphere and wall slot [m], 5 per sphere
-  std::vector<std::uint8_t> wall_touching;  ///< 1 while the sphere touches that wall
-  std::int64_t step = 0;                    ///< DEM steps done
-  double time = 0.0;                        ///< simulated time [s] = step · Δt
-  std::int64_t frames_written = 0;          ///< stats frames in results.h5
-  std::int64_t snapshots_written = 0;       ///< snapshots in results.h5
-  double merge_energy_loss = 0.0;           ///< kinetic energy lost in merges so far [J]
-  std::int64_t sintered_pairs = 0;          ///< pairs whose bridge merged their bodies so far
+  contact::PairHistory pairs;          ///< aligned with neighbors' entries
+  contact::WallHistory walls;          ///< per wall slot and sphere
+  std::int64_t step = 0;               ///< DEM steps done
+  double time = 0.0;                   ///< simulated time [s] = step · Δt
+  std::int64_t frames_written = 0;     ///< stats frames in results.h5
+  std::int64_t snapshots_written = 0;  ///< snapshots in results.h5
+  double merge_energy_loss = 0.0;      ///< kinetic energy lost in merges so far [J]
+  std::int64_t sintered_pairs = 0;     ///< pairs whose bridge merged their bodies so far
   bool alarm_armed = true;  ///< the next rise of the defluidization index raises an alarm
   stats::PressureWindow pressure_window;  ///< ΔP/(W/A) of the last frames with gas flowing
   /// Since the last stats frame: durations of the sphere–sphere contacts that ended [s], and
@@ -47,25 +46,7 @@ struct SimulationState {
   explicit SimulationState(const Vec3& lo, const Vec3& hi, double skin) : neighbors(lo, hi, skin) {}
 
   /// Sizes the per-sphere wall history for the current particle count.
-  void reset_wall_history() {
-    wall_shear.assign(particles.size() * contact::kWallSlots, Vec3::Zero());
-    wall_touching.assign(particles.size() * contact::kWallSlots, 0);
-  }
-
-  /// Moves the per-sphere wall history with a reordering of the spheres: new sphere k takes
-  /// the history of old sphere old_of_new[k]; spheres not listed lose theirs.
-  void reorder_wall_history(std::span<const std::int32_t> old_of_new) {
-    std::vector<Vec3> shear(old_of_new.size() * contact::kWallSlots);
-    std::vector<std::uint8_t> touching(shear.size());
-    for (std::size_t k = 0; k < old_of_new.size(); ++k)
-      for (int w = 0; w < contact::kWallSlots; ++w) {
-        const std::size_t from = static_cast<std::size_t>(old_of_new[k]) * contact::kWallSlots + w;
-        shear[k * contact::kWallSlots + w] = wall_shear[from];
-        touching[k * contact::kWallSlots + w] = wall_touching[from];
-      }
-    wall_shear = std::move(shear);
-    wall_touching = std::move(touching);
-  }
+  void reset_wall_history() { walls.reset(particles.size()); }
 };
 
 }  // namespace hotbed::sim

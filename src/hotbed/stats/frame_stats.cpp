@@ -13,7 +13,7 @@ std::vector<double> agglomerate_size_edges(int bins) {
 }
 
 FrameStats compute_frame_stats(const particles::ParticleStore& p, const contact::PairHistory& pairs,
-                               const std::vector<std::uint8_t>& wall_touching, int size_bins) {
+                               const contact::WallHistory& walls, int size_bins) {
   FrameStats f;
   const std::size_t n = p.size();
   double ke = 0.0, t_sum = 0.0, t_max = 0.0;
@@ -29,7 +29,7 @@ FrameStats compute_frame_stats(const particles::ParticleStore& p, const contact:
   f.mean_particle_temperature = n ? t_sum / static_cast<double>(n) : 0.0;
   f.max_particle_temperature = t_max;
   for (std::uint8_t t : pairs.touching) f.contacts += t;
-  for (std::uint8_t t : wall_touching) f.wall_contacts += t;
+  f.wall_contacts = static_cast<decltype(f.wall_contacts)>(walls.contacts());
 
   // Spheres per body; free spheres are agglomerates of one.
   std::vector<std::int64_t> members(body_count, 0);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hotbed/contact/pair_history.h"
+#include "hotbed/contact/wall_history.h"
 #include "hotbed/particles/particle_store.h"
 #include "hotbed/stats/bed_stats.h"
 #include "hotbed/stats/defluidization.h"
@@ -79,6 +80,6 @@ std::vector<double> agglomerate_size_edges(int bins);
 
 /// Computes a frame from the current state.
 FrameStats compute_frame_stats(const particles::ParticleStore& p, const contact::PairHistory& pairs,
-                               const std::vector<std::uint8_t>& wall_touching, int size_bins);
+                               const contact::WallHistory& walls, int size_bins);
 
 }  // namespace hotbed::stats

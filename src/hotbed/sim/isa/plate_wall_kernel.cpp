@@ -19,64 +19,67 @@ using contact::PlainVec2;
 
 // As contact::plane_contact<Law, 1>: the normal is outward e_y, the tangential axes z and x.
 template <typename Law>
-void plate_pass(const contact::PairCoefficients& c, const contact::Wall& wall, int slot,
+void plate_pass(const contact::PairCoefficients& c, const contact::Wall& wall,
                 const PlateSpheres& s, double dt) {
-  constexpr int kAxis = 1, a1 = 2, a2 = 0;
   const double outward = wall.outward;
   const double plane = wall.position;
-  const double* __restrict x = s.position;
-  const double* __restrict v = s.velocity;
-  const double* __restrict w = s.angular_velocity;
-  const double* __restrict radius = s.radius;
-  const double* __restrict damping = s.damping;
-  double* __restrict force = s.force;
-  double* __restrict torque = s.torque;
-  double* __restrict shear = s.wall_shear;
-  std::uint8_t* __restrict touching = s.wall_touching;
+  const SphereColumns& cols = s.c;
+  const double* damping = s.damping;
+  // The history's normal component (y) stays zero; the tangential ones are z and x.
+  double *shear_n = s.shear_y, *shear_1 = s.shear_z, *shear_2 = s.shear_x;
+  std::uint8_t* touching = s.touching;
   const int begin = s.begin, end = s.end;  // locals: the byte stores may alias s
+  // The components of the plate's axes: the normal y, the tangential z and x.
+  const double* y = cols.y;
+  const double *v_n_of = cols.vy, *v_1 = cols.vz, *v_2 = cols.vx;
+  const double *w_1 = cols.wz, *w_2 = cols.wx;
+  double *f_n_of = cols.fy, *f_1_of = cols.fz, *f_2_of = cols.fx;
+  double *t_1_of = cols.tz, *t_2_of = cols.tx;
   // Sphere i reads and writes only its own entries: no dependence between iterations (GCC
   // honours restrict on parameters only, hence ivdep).
 #pragma GCC ivdep
   for (int i = begin; i < end; ++i) {
-    const int v3 = 3 * i;
-    const int h3 = 3 * (contact::kWallSlots * i + slot);
-    const double r = radius[i];
-    const double overlap = r - outward * (plane - x[v3 + kAxis]);  // contact::wall_overlap
+    const double r = cols.radius[i];
+    const double overlap = r - outward * (plane - y[i]);  // contact::wall_overlap
     const bool touch = overlap > 0.0;
-    const double v_n = outward * v[v3 + kAxis];
+    const double v_n = outward * v_n_of[i];
     const contact::NormalSpring spring = Law::Normal::spring(c, overlap, r);
     const double eta_n = Law::Damping::normal(c, spring, damping[i]);
-    const PlainVec2 v_t{v[v3 + a1] + r * outward * w[v3 + a2],
-                        v[v3 + a2] - r * outward * w[v3 + a1]};
-    PlainVec2 stored{shear[h3 + a1], shear[h3 + a2]};
+    // v_t = v + r ω × n in the plane: (v_z + r outward ω_x, v_x − r outward ω_z).
+    const PlainVec2 v_t{v_1[i] + r * outward * w_2[i], v_2[i] - r * outward * w_1[i]};
+    PlainVec2 stored{shear_1[i], shear_2[i]};
     const double s_t = Law::Tangential::stiffness(c, overlap, r);
     const double eta_t = Law::Damping::tangential(c, eta_n, s_t, damping[i]);
     const PlainVec2 f_t =
         Law::Tangential::force(s_t, eta_t, c.friction * spring.force, v_t, dt, stored);
     // A sphere off the plate keeps its forces and loses its history (already zero unless the
     // contact just opened).
-    shear[h3 + kAxis] = 0.0;
-    shear[h3 + a1] = touch ? stored.x : 0.0;
-    shear[h3 + a2] = touch ? stored.y : 0.0;
-    touching[contact::kWallSlots * i + slot] = touch ? 1 : 0;
-    const double f_n = force[v3 + kAxis] - (spring.force + eta_n * v_n) * outward;
-    const double f_1 = force[v3 + a1] + f_t.x;
-    const double f_2 = force[v3 + a2] + f_t.y;
-    const double t_1 = torque[v3 + a1] - r * outward * f_t.y;
-    const double t_2 = torque[v3 + a2] + r * outward * f_t.x;
-    force[v3 + kAxis] = touch ? f_n : force[v3 + kAxis];
-    force[v3 + a1] = touch ? f_1 : force[v3 + a1];
-    force[v3 + a2] = touch ? f_2 : force[v3 + a2];
-    torque[v3 + a1] = touch ? t_1 : torque[v3 + a1];
-    torque[v3 + a2] = touch ? t_2 : torque[v3 + a2];
+    shear_n[i] = 0.0;
+    shear_1[i] = touch ? stored.x : 0.0;
+    shear_2[i] = touch ? stored.y : 0.0;
+    const double f_n = f_n_of[i] - (spring.force + eta_n * v_n) * outward;
+    const double f_1 = f_1_of[i] + f_t.x;
+    const double f_2 = f_2_of[i] + f_t.y;
+    // (r n) × f_t with n = outward e_y.
+    const double t_1 = t_1_of[i] - r * outward * f_t.y;
+    const double t_2 = t_2_of[i] + r * outward * f_t.x;
+    f_n_of[i] = touch ? f_n : f_n_of[i];
+    f_1_of[i] = touch ? f_1 : f_1_of[i];
+    f_2_of[i] = touch ? f_2 : f_2_of[i];
+    t_1_of[i] = touch ? t_1 : t_1_of[i];
+    t_2_of[i] = touch ? t_2 : t_2_of[i];
   }
+  // The flags in their own loop: a byte store in the loop above would make GCC fill 64 lanes
+  // of doubles at a time, and spill them.
+  for (int i = begin; i < end; ++i)
+    touching[i] = cols.radius[i] - outward * (plane - y[i]) > 0.0 ? 1 : 0;
 }
 
 }  // namespace
 
 void add_plate_contacts(const contact::LawChoice& law, const contact::PairCoefficients& c,
-                        const contact::Wall& wall, int slot, const PlateSpheres& s, double dt) {
-  contact::with_law(law, [&](auto chosen) { plate_pass<decltype(chosen)>(c, wall, slot, s, dt); });
+                        const contact::Wall& wall, const PlateSpheres& s, double dt) {
+  contact::with_law(law, [&](auto chosen) { plate_pass<decltype(chosen)>(c, wall, s, dt); });
 }
 
 }  // namespace hotbed::sim::HOTBED_ISA_NAMESPACE
