@@ -59,11 +59,18 @@ inline double bridge_cohesion(const BridgeState& s, const BridgeMaterial& m) {
 /// One DEM step in contact with overlap delta [m] > 0: t_con += dt, δmax = max(δmax, δ), and
 /// the neck grows when t_hot = max(T_i, T_j) [K] > T_soft (bridge radius r [m], neck capped
 /// at cap_x [m], e.g. neck_cap_radius()).
+/// `factor` = growth_factor(t_hot, m).
 inline void bridge_in_contact(BridgeState& s, double delta, double dt, double t_hot, double r,
-                              const BridgeMaterial& m, double cap_x) {
+                              const BridgeMaterial& m, double cap_x, double factor) {
   s.contact_time += dt;
   s.delta_max = std::max(s.delta_max, delta);
-  s.neck_squared = grow_neck(s.neck_squared, t_hot, dt, r, m, cap_x);
+  s.neck_squared = grow_neck(s.neck_squared, t_hot, dt, r, m, cap_x, factor);
+}
+
+/// As above, the factor evaluated here.
+inline void bridge_in_contact(BridgeState& s, double delta, double dt, double t_hot, double r,
+                              const BridgeMaterial& m, double cap_x) {
+  bridge_in_contact(s, delta, dt, t_hot, r, m, cap_x, growth_factor(t_hot, m));
 }
 
 /// Judgement when the overlap has returned to zero against the contact law's largest repulsion

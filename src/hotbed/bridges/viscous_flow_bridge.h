@@ -78,21 +78,40 @@ inline double neck_cap_radius(double r_i, double r_j, double neck_cap) {
   return neck_cap * std::min(r_i, r_j);
 }
 
-/// Neck growth rate dx²/dt = 3 γ r/(2 μ_p(T)) [m²/s] above T_soft, 0 at or below it.
-/// Evaluated as 3 γ r/(2 μ0) · exp(−Es/(R T)), which cannot overflow.
-inline double neck_growth_rate(double temperature, double r, const BridgeMaterial& m) {
+/// exp(−Es/(R T)) [-], T [K] > 0: the temperature factor of the neck growth (μ0/μ_p). The
+/// engine keeps it per sphere and refreshes it when the sphere's temperature changes, so a
+/// contact reads it instead of evaluating an exponential each step (sim/bridge_contacts.h).
+inline double growth_factor(double temperature, const BridgeMaterial& m) {
+  return std::exp(-m.activation_energy / (kGasConstant * temperature));
+}
+
+/// Neck growth rate dx²/dt = 3 γ r/(2 μ_p(T)) [m²/s] above T_soft, 0 at or below it, from the
+/// factor growth_factor(T, m): 3 γ r/(2 μ0) · exp(−Es/(R T)), which cannot overflow.
+inline double neck_growth_rate(double temperature, double r, const BridgeMaterial& m,
+                               double factor) {
   if (!(temperature > m.softening_temperature)) return 0.0;
-  return 1.5 * m.surface_tension * r / m.viscosity_prefactor *
-         std::exp(-m.activation_energy / (kGasConstant * temperature));
+  return 1.5 * m.surface_tension * r / m.viscosity_prefactor * factor;
+}
+
+/// Neck growth rate dx²/dt [m²/s] at temperature T [K] (the factor evaluated here).
+inline double neck_growth_rate(double temperature, double r, const BridgeMaterial& m) {
+  return neck_growth_rate(temperature, r, m, growth_factor(temperature, m));
 }
 
 /// One DEM step of neck growth: returns x² + 3 γ r Δt/(2 μ_p(T_hot)) [m²] when T_hot > T_soft,
 /// limited to cap_x² (cap_x [m], e.g. neck_cap_radius()); x² unchanged otherwise.
-/// x2 [m²], t_hot = max(T_i, T_j) [K], dt [s], r bridge radius [m].
+/// x2 [m²], t_hot = max(T_i, T_j) [K], dt [s], r bridge radius [m], factor =
+/// growth_factor(t_hot, m).
+inline double grow_neck(double x2, double t_hot, double dt, double r, const BridgeMaterial& m,
+                        double cap_x, double factor) {
+  if (!(t_hot > m.softening_temperature)) return x2;
+  return std::min(x2 + neck_growth_rate(t_hot, r, m, factor) * dt, cap_x * cap_x);
+}
+
+/// As above, the factor evaluated here.
 inline double grow_neck(double x2, double t_hot, double dt, double r, const BridgeMaterial& m,
                         double cap_x) {
-  if (!(t_hot > m.softening_temperature)) return x2;
-  return std::min(x2 + neck_growth_rate(t_hot, r, m) * dt, cap_x * cap_x);
+  return grow_neck(x2, t_hot, dt, r, m, cap_x, growth_factor(t_hot, m));
 }
 
 /// Bridge cohesion f_coh = π x² σ [N], attractive along the normal; x2 [m²], sigma [Pa].

@@ -1,6 +1,8 @@
 #include "hotbed/energy/heat_coupling.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 
 #include "hotbed/coupling/drag_model.h"
@@ -65,6 +67,7 @@ void HeatCoupling::freeze(const gas::GasField& gas, particles::ParticleStore& p)
   const double rho = params_.gas_density;
   const double mu = params_.gas_viscosity;
   const double k = params_.gas_conductivity;
+  decay_valid_ = false;  // new conductances: the sub-step decays follow
   for_each_sphere(n, [&](std::ptrdiff_t i) {
     const Vec3& x = p.position[i];
     const double d = 2.0 * p.radius[i];
@@ -86,10 +89,21 @@ void HeatCoupling::freeze(const gas::GasField& gas, particles::ParticleStore& p)
 
 void HeatCoupling::add_heat(particles::ParticleStore& p, double dt) const {
   const auto n = static_cast<std::ptrdiff_t>(p.size());
+  if (!decay_valid_ || decay_dt_ != dt) {
+    std::int32_t max_id = -1;
+    for (std::int32_t id : p.id) max_id = std::max(max_id, id);
+    decay_by_id_.assign(static_cast<std::size_t>(max_id + 1), -1.0);
+    for_each_sphere(n, [&](std::ptrdiff_t i) {
+      const double capacity = p.mass[i] * heat_capacity_of(p.material[i]);  // m c_p [J/K]
+      decay_by_id_[p.id[i]] = lumped_heating_decay(p.heat_coefficient[i], capacity, dt);
+    });
+    decay_dt_ = dt;
+    decay_valid_ = true;
+  }
   for_each_sphere(n, [&](std::ptrdiff_t i) {
     const double capacity = p.mass[i] * heat_capacity_of(p.material[i]);  // m c_p [J/K]
-    const LumpedHeating s = lumped_heating_step(p.temperature[i], p.gas_temperature[i],
-                                                p.heat_coefficient[i], capacity, dt);
+    const LumpedHeating s = lumped_heating_step_with(p.temperature[i], p.gas_temperature[i],
+                                                     capacity, decay_by_id_[p.id[i]]);
     p.temperature[i] = s.temperature;
     p.heat_sum[i] += s.heat;
   });

@@ -64,7 +64,9 @@ class HeatCoupling {
   void freeze(const gas::GasField& gas, particles::ParticleStore& p) const;
 
   /// One DEM sub-step of `dt` [s]: the exact lumped update of p.temperature with the frozen G_i
-  /// and T_g,i, and Q_i [J] added to p.heat_sum.
+  /// and T_g,i, and Q_i [J] added to p.heat_sum. The step's decay of each sphere
+  /// (particle_heating.h lumped_heating_decay) is evaluated at the first sub-step after a
+  /// freeze and kept, by sphere id, until the next freeze.
   void add_heat(particles::ParticleStore& p, double dt) const;
 
   /// Per cell, the heat the gas must lose [W/m³]: Σ_i w_ic heat_sum_i / (V_c `interval`), with
@@ -87,6 +89,10 @@ class HeatCoupling {
   NusseltKernel nusselt_;
   double prandtl_;
   std::vector<double> heat_capacity_;  // c_p per material [J/(kg K)]
+  // The sub-step decay of each sphere by id, valid for the frozen G_i and the step decay_dt_.
+  mutable std::vector<double> decay_by_id_;
+  mutable double decay_dt_ = 0.0;
+  mutable bool decay_valid_ = false;
 };
 
 }  // namespace hotbed::energy

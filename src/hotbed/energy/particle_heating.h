@@ -31,16 +31,35 @@ struct LumpedHeating {
   double heat = 0.0;         ///< Q = m c_p ΔT taken from the gas [J]
 };
 
+/// The step's decay 1 − exp(−x) = −expm1(−x), x = h A dt / (m c_p): what one step of `dt` [s]
+/// multiplies T_g − T by. It depends only on values the coupling freezes for a CFD step
+/// (conductance h A [W/K], heat capacity m c_p [J/K]) and dt, so the engine evaluates it once
+/// per sphere and CFD step, not per DEM sub-step. Negative (no exchange) when the conductance or
+/// the heat capacity is not positive.
+inline double lumped_heating_decay(double conductance, double heat_capacity, double dt) {
+  if (!(conductance > 0.0) || !(heat_capacity > 0.0)) return -1.0;
+  const double x = conductance * dt / heat_capacity;
+  return -std::expm1(-x);
+}
+
+/// One exact step from `temperature` [K] with the gas at `gas_temperature` [K], given the
+/// step's decay (lumped_heating_decay) and m c_p = `heat_capacity` [J/K]; a negative decay
+/// leaves the temperature unchanged (no exchange).
+inline LumpedHeating lumped_heating_step_with(double temperature, double gas_temperature,
+                                              double heat_capacity, double decay) {
+  if (decay < 0.0) return {temperature, 0.0};
+  const double dtemp = (gas_temperature - temperature) * decay;
+  return {temperature + dtemp, heat_capacity * dtemp};
+}
+
 /// One exact step of `dt` [s] of m c_p dT/dt = h A (T_g − T) from `temperature` [K], with the
 /// conductance h A = `conductance` [W/K] and the gas temperature `gas_temperature` [K] held
 /// fixed; `heat_capacity` = m c_p [J/K]. A zero (or negative) conductance or heat capacity
 /// leaves the temperature unchanged (no exchange).
 inline LumpedHeating lumped_heating_step(double temperature, double gas_temperature,
                                          double conductance, double heat_capacity, double dt) {
-  if (!(conductance > 0.0) || !(heat_capacity > 0.0)) return {temperature, 0.0};
-  const double x = conductance * dt / heat_capacity;
-  const double dtemp = (gas_temperature - temperature) * -std::expm1(-x);
-  return {temperature + dtemp, heat_capacity * dtemp};
+  return lumped_heating_step_with(temperature, gas_temperature, heat_capacity,
+                                  lumped_heating_decay(conductance, heat_capacity, dt));
 }
 
 /// Time constant τ = m c_p / (h A) [s] of the lumped sphere.

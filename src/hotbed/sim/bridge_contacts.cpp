@@ -1,5 +1,8 @@
 #include "hotbed/sim/bridge_contacts.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace hotbed::sim {
 
 BridgeContacts::BridgeContacts(const params::CaseParams& p)
@@ -9,6 +12,26 @@ BridgeContacts::BridgeContacts(const params::CaseParams& p)
       neck_cap_(p.bridges.neck_cap) {
   for (const params::MaterialParams& m : p.materials)
     materials_.push_back(bridges::make_bridge_material(m));
+}
+
+void BridgeContacts::refresh_growth_factors(const particles::ParticleStore& p, int threads) {
+  std::int32_t max_id = -1;
+  for (std::int32_t id : p.id) max_id = std::max(max_id, id);
+  const auto ids = static_cast<std::size_t>(max_id + 1);
+  if (growth_factor_.size() < ids) {
+    growth_factor_.resize(ids, 0.0);
+    factor_temperature_.resize(ids, std::numeric_limits<double>::quiet_NaN());  // none yet
+  }
+  const int n = static_cast<int>(p.size());
+  // Each sphere writes its own id's entries.
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int i = 0; i < n; ++i) {
+    const auto id = static_cast<std::size_t>(p.id[i]);
+    const double t = p.temperature[i];
+    if (t == factor_temperature_[id]) continue;
+    factor_temperature_[id] = t;
+    growth_factor_[id] = bridges::growth_factor(t, materials_[p.material[i]]);
+  }
 }
 
 }  // namespace hotbed::sim

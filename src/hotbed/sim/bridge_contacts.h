@@ -42,6 +42,12 @@ class BridgeContacts {
   bool enabled() const { return enabled_; }
   bool continuous() const { return continuous_; }
 
+  /// Brings the growth factor exp(−Es/(R T)) of every sphere up to its current temperature
+  /// (bridges/viscous_flow_bridge.h growth_factor), evaluating it only for the spheres whose
+  /// temperature changed: before the pair loop of each step with bridges. Kept by sphere id,
+  /// which the engine's reordering and elutriation leave unchanged.
+  void refresh_growth_factors(const particles::ParticleStore& p, int threads);
+
   /// One step in contact of entry k between spheres i and j with overlap `delta` [m]: grows
   /// the bridge and returns its cohesion f_coh [N] (attractive, along the normal). The normal
   /// sub-model `Normal` with the pair's coefficients `c` and reduced radius r_eff [m] gives δ_e.
@@ -50,12 +56,14 @@ class BridgeContacts {
                     int i, int j, double delta, double dt, const contact::PairCoefficients& c,
                     double r_eff) const {
     const int m = hotter_material(p, i, j);
+    // The hotter sphere (i on a tie, as hotter_material) sets the growth: its cached factor.
+    const int hot_sphere = p.temperature[j] > p.temperature[i] ? j : i;
     bridges::BridgeState s{h.neck_squared[k], h.delta_max[k], 0.0, 0.0};
     const double r = bridges::bridge_radius(p.radius[i], p.radius[j], radius_form_);
     const double cap = bridges::neck_cap_radius(p.radius[i], p.radius[j], neck_cap_);
     const double f_coh = bridges::bridge_cohesion(s, materials_[m]);
     bridges::bridge_in_contact(s, Normal::elastic_overlap(c, delta, f_coh, r_eff), dt, hot(p, i, j),
-                               r, materials_[m], cap);
+                               r, materials_[m], cap, growth_factor_[p.id[hot_sphere]]);
     h.neck_squared[k] = s.neck_squared;
     h.delta_max[k] = s.delta_max;
     return bridges::bridge_cohesion(s, materials_[m]);
@@ -106,6 +114,8 @@ class BridgeContacts {
   params::BridgeRadius radius_form_;
   double neck_cap_;
   std::vector<bridges::BridgeMaterial> materials_;
+  std::vector<double> growth_factor_;       ///< by sphere id
+  std::vector<double> factor_temperature_;  ///< the temperature each factor is for [K]
 };
 
 }  // namespace hotbed::sim

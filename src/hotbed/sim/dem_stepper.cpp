@@ -88,12 +88,12 @@ void DemStepper::prepare(SimulationState& s) {
   // The forces of the initial positions start the first half kick; evaluating them must not
   // advance the contact history (the tangential displacement and the contact time).
   const std::vector<Vec3> pair_shear = s.pairs.shear;
-  const contact::WallHistory walls = s.walls;
+  const auto wall_shear = s.walls.shear;  // the touching flags keep the contacts found
   const std::vector<double> contact_time = s.pairs.contact_time;
   contact::with_law(law_, [&](auto law) { compute_forces<decltype(law)>(s); });
   s.pairs.shear = pair_shear;
   s.pairs.contact_time = contact_time;
-  s.walls = walls;
+  s.walls.shear = wall_shear;
 }
 
 Status DemStepper::step(SimulationState& s, ParticleForcing* forcing, bool bridging) {
@@ -243,6 +243,7 @@ void DemStepper::update_ranges(const neighbor::VerletList& list) {
 template <typename Law>
 void DemStepper::compute_pair_forces(SimulationState& s, bool advance, bool bridging) {
   if (advance && bridging && bridges_.enabled()) {
+    bridges_.refresh_growth_factors(s.particles, team_);
     pair_loop<Law>(s, [&](ContactEvents& e) {
       return BridgeEvents<typename Law::Normal>{e, bridges_, s.particles, dt_};
     });
@@ -471,8 +472,9 @@ void DemStepper::finish_forces_and_integrate(SimulationState& s, bool kick,
     // sums come in the order of the one-sphere-at-a-time loop: pairs, each wall, gravity.
     const ThreadShare share = thread_share(n);
     // Range 0 wrote into the store itself up to its j_end; the others into their buffers.
+    const int unwritten = std::max(share.begin, main_end);
     for (Column* c : {&p.force.x, &p.force.y, &p.force.z, &p.torque.x, &p.torque.y, &p.torque.z})
-      std::fill(c->begin() + std::max(share.begin, main_end), c->begin() + share.end, 0.0);
+      if (unwritten < share.end) std::fill(c->begin() + unwritten, c->begin() + share.end, 0.0);
     for (int r = 1; r < ranges; ++r) {
       const int begin = std::max(share.begin, ranges_[r].begin);
       const int end = std::min(share.end, ranges_[r].j_end);

@@ -10,15 +10,15 @@
 namespace hotbed::sim {
 
 struct SphereColumns {
-  double *x, *y, *z;     ///< position [m]
-  double *vx, *vy, *vz;  ///< velocity [m/s]
-  double *wx, *wy, *wz;  ///< angular velocity [rad/s]
-  double *fx, *fy, *fz;  ///< force [N]
-  double *tx, *ty, *tz;  ///< torque [N m]
-  const double* radius;  ///< [m]
-  const double* mass;    ///< [kg]
-  const double* inertia;       ///< [kg m²]
-  const std::int32_t* body;    ///< −1: free sphere
+  double *x, *y, *z;         ///< position [m]
+  double *vx, *vy, *vz;      ///< velocity [m/s]
+  double *wx, *wy, *wz;      ///< angular velocity [rad/s]
+  double *fx, *fy, *fz;      ///< force [N]
+  double *tx, *ty, *tz;      ///< torque [N m]
+  const double* radius;      ///< [m]
+  const double* mass;        ///< [kg]
+  const double* inertia;     ///< [kg m²]
+  const std::int32_t* body;  ///< −1: free sphere
 
   static SphereColumns of(particles::ParticleStore& p) {
     return {p.position.x.data(),

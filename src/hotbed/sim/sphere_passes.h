@@ -28,8 +28,8 @@ struct SpherePassKernels {
   bool (*first_half)(const SphereColumns& c, const DriftCheck& check, int begin, int end,
                      double dt);
   /// Gravity g [m/s²] into the force, and with `kick` the second half kick, of [begin, end).
-  void (*gravity_and_kick)(const SphereColumns& c, const double* g, bool kick, int begin,
-                           int end, double dt);
+  void (*gravity_and_kick)(const SphereColumns& c, const double* g, bool kick, int begin, int end,
+                           double dt);
   /// The second half kick of [begin, end).
   void (*kick)(const SphereColumns& c, int begin, int end, double dt);
 };
