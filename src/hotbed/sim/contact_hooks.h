@@ -33,6 +33,7 @@ struct ContactEvents {
 };
 
 struct NoContactEvents {
+  static constexpr bool kPulls = false;  ///< on_contact always returns 0
   double on_contact(contact::PairHistory&, std::int64_t, int, int, double,
                     const contact::PairCoefficients&, double) {
     return 0.0;
@@ -42,6 +43,7 @@ struct NoContactEvents {
 };
 
 struct ContactTimeEvents {
+  static constexpr bool kPulls = false;
   ContactEvents& events;
   double on_contact(contact::PairHistory&, std::int64_t, int, int, double,
                     const contact::PairCoefficients&, double) {
@@ -55,6 +57,7 @@ struct ContactTimeEvents {
 
 template <typename Normal>
 struct BridgeEvents {
+  static constexpr bool kPulls = true;
   ContactEvents& events;
   const BridgeContacts& bridges;
   const particles::ParticleStore& p;

@@ -262,12 +262,14 @@ void DemStepper::update_damping_constants(const SimulationState& s) {
       pair_damping_.size() == static_cast<std::size_t>(list.entries()))
     return;
   pair_damping_.resize(static_cast<std::size_t>(list.entries()));
+  entry_owner_.resize(static_cast<std::size_t>(list.entries()));
   wall_damping_.resize(p.size());
   for (int i = 0; i < list.particles(); ++i) {
     const auto neighbors = list.neighbors_of(i);
     const std::int64_t first = list.offset(i);
     for (std::size_t m = 0; m < neighbors.size(); ++m) {
       const int j = neighbors[m];
+      entry_owner_[first + static_cast<std::int64_t>(m)] = i;
       pair_damping_[first + static_cast<std::int64_t>(m)] =
           Law::Damping::pair_constant(pair_coefficients(p.material[i], p.material[j]),
                                       contact::reduced_mass(p.mass[i], p.mass[j]));
@@ -374,85 +376,108 @@ template <typename Hooks>
 void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks,
                                const ForceSink& sink, PairBatch& b) {
   const auto& p = s.particles;
+  const auto& list = s.neighbors;
   auto& h = s.pairs;
-  const double* damping = pair_damping_.data();
   const contact::PairCoefficients& c = *uniform_;
+  const std::int32_t* owner = entry_owner_.data();
+  const std::int32_t* partner = list.neighbors().data();
   // What the list asks of the step, in list order: a touching pair (its slot in the batch) or
   // a pair that opened (slot −1). Handled in that order, so the forces and the hooks' events
   // come out exactly as from the one-by-one loop.
-  struct Pending {
-    std::int64_t k;
-    int i, j, slot;
-  };
   constexpr int kMaxPending = 2 * PairBatch::kCapacity;
-  Pending pending[kMaxPending];
+  std::int64_t pending_k[kMaxPending];
+  int pending_slot[kMaxPending];
   int n_pending = 0, n_batch = 0;
-  auto flush = [&] {
+  const auto load_batch = [&] {
+    const double* radius = p.radius.data();
+    const Vec3Column& v = p.velocity;
+    const Vec3Column& w = p.angular_velocity;
+    const double* damping = pair_damping_.data();
+    const double* shear = h.shear.data()->data();
+    for (int t = 0; t < n_batch; ++t) {
+      const int i = b.i[t], j = b.j[t];
+      const std::int64_t k = b.k[t];
+      b.r_i[t] = radius[i];
+      b.r_j[t] = radius[j];
+      b.v_ix[t] = v.x[i];
+      b.v_iy[t] = v.y[i];
+      b.v_iz[t] = v.z[i];
+      b.v_jx[t] = v.x[j];
+      b.v_jy[t] = v.y[j];
+      b.v_jz[t] = v.z[j];
+      b.w_ix[t] = w.x[i];
+      b.w_iy[t] = w.y[i];
+      b.w_iz[t] = w.z[i];
+      b.w_jx[t] = w.x[j];
+      b.w_jy[t] = w.y[j];
+      b.w_jz[t] = w.z[j];
+      b.damping[t] = damping[k];
+      b.sx[t] = shear[3 * k];
+      b.sy[t] = shear[3 * k + 1];
+      b.sz[t] = shear[3 * k + 2];
+    }
+  };
+  const auto flush = [&] {
+    load_batch();
     batch_kernel_(law_, c, b, n_batch, dt_);
     for (int q = 0; q < n_pending; ++q) {
-      const Pending& e = pending[q];
-      if (e.slot < 0) {
-        hooks.on_open(h, e.k, e.i, e.j, c, contact::reduced_radius(p.radius[e.i], p.radius[e.j]));
-        h.clear(e.k);
+      const std::int64_t k = pending_k[q];
+      const int i = owner[k], j = partner[k];
+      const int t = pending_slot[q];
+      if (t < 0) {
+        hooks.on_open(h, k, i, j, c, contact::reduced_radius(p.radius[i], p.radius[j]));
+        h.clear(k);
         continue;
       }
-      const int t = e.slot;
-      h.shear[e.k] = Vec3(b.sx[t], b.sy[t], b.sz[t]);
-      h.touching[e.k] = 1;
-      h.contact_time[e.k] += dt_;
-      const Vec3 normal(b.nx[t], b.ny[t], b.nz[t]);
-      const Vec3 f = Vec3(b.fx[t], b.fy[t], b.fz[t]) +
-                     hooks.on_contact(h, e.k, e.i, e.j, b.overlap[t], c, b.r_eff[t]) * normal;
-      sink.add(e.i, e.j, f, Vec3(b.t_ix[t], b.t_iy[t], b.t_iz[t]),
+      h.shear[k] = Vec3(b.sx[t], b.sy[t], b.sz[t]);
+      Vec3 f(b.fx[t], b.fy[t], b.fz[t]);
+      // A bridge pulls i towards j (the normal points from i to j).
+      if constexpr (Hooks::kPulls)
+        f += hooks.on_contact(h, k, i, j, b.overlap[t], c, b.r_eff[t]) *
+             Vec3(b.nx[t], b.ny[t], b.nz[t]);
+      sink.add(i, j, f, Vec3(b.t_ix[t], b.t_iy[t], b.t_iz[t]),
                Vec3(b.t_jx[t], b.t_jy[t], b.t_jz[t]));
     }
     n_pending = n_batch = 0;
   };
-  // Sphere i's velocities, loaded once for all its entries.
-  double vi[3] = {0.0, 0.0, 0.0}, wi[3] = {0.0, 0.0, 0.0};
-  const Vec3Column& v = p.velocity;
-  const Vec3Column& w = p.angular_velocity;
-  const auto sphere = [&](int i) {
-    vi[0] = v.x[i];
-    vi[1] = v.y[i];
-    vi[2] = v.z[i];
-    wi[0] = w.x[i];
-    wi[1] = w.y[i];
-    wi[2] = w.z[i];
-  };
-  const auto touching = [&](int i, int j, std::int64_t k, const Vec3& d, double sum_r, double) {
-    const int t = n_batch++;
-    b.dx[t] = d[0];
-    b.dy[t] = d[1];
-    b.dz[t] = d[2];
-    b.sum_r[t] = sum_r;
-    b.r_i[t] = p.radius[i];
-    b.r_j[t] = p.radius[j];
-    b.v_ix[t] = vi[0];
-    b.v_iy[t] = vi[1];
-    b.v_iz[t] = vi[2];
-    b.v_jx[t] = v.x[j];
-    b.v_jy[t] = v.y[j];
-    b.v_jz[t] = v.z[j];
-    b.w_ix[t] = wi[0];
-    b.w_iy[t] = wi[1];
-    b.w_iz[t] = wi[2];
-    b.w_jx[t] = w.x[j];
-    b.w_jy[t] = w.y[j];
-    b.w_jz[t] = w.z[j];
-    b.damping[t] = damping[k];
-    const Vec3& shear = h.shear[k];
-    b.sx[t] = shear[0];
-    b.sy[t] = shear[1];
-    b.sz[t] = shear[2];
-    pending[n_pending++] = {k, i, j, t};
+  // One pass over the range's entries with no branch on whether a pair touches (it would be
+  // mispredicted half the time): every entry is written into the next free slot, which only a
+  // touching pair keeps.
+  const double* x = p.position.x.data();
+  const double* y = p.position.y.data();
+  const double* z = p.position.z.data();
+  const double* radius = p.radius.data();
+  const std::int32_t* body = p.body.data();
+  std::uint8_t* touching = h.touching.data();
+  double* contact_time = h.contact_time.data();
+  const double dt = dt_;
+  const std::int64_t k_end = list.offset(range.end);
+  for (std::int64_t k = list.offset(range.begin); k < k_end; ++k) {
+    const int i = owner[k], j = partner[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+    const double sum_r = radius[i] + radius[j];
+    const double dist2 = dx * dx + dy * dy + dz * dz;
+    const bool same_body = (body[i] >= 0) & (body[i] == body[j]);
+    const bool touch = (dist2 < sum_r * sum_r) & !same_body;
+    const bool was_touching = touching[k] != 0;
+    b.i[n_batch] = i;
+    b.j[n_batch] = j;
+    b.k[n_batch] = k;
+    b.dx[n_batch] = dx;
+    b.dy[n_batch] = dy;
+    b.dz[n_batch] = dz;
+    b.sum_r[n_batch] = sum_r;
+    pending_k[n_pending] = k;
+    pending_slot[n_pending] = touch ? n_batch : -1;
+    const bool opened = !touch & was_touching & !same_body;
+    n_batch += touch;
+    n_pending += touch | opened;
+    if (same_body & was_touching) h.clear(k);  // no event: the pair is inside one agglomerate
+    // The contact's state before the hooks see it; a pair that opened keeps its time for them.
+    touching[k] = touch ? 1 : (opened ? 1 : 0);
+    contact_time[k] += touch ? dt : 0.0;
     if (n_batch == PairBatch::kCapacity || n_pending == kMaxPending) flush();
-  };
-  const auto opened = [&](int i, int j, std::int64_t k) {
-    pending[n_pending++] = {k, i, j, -1};  // judged in list order, at the flush
-    if (n_pending == kMaxPending) flush();
-  };
-  walk_range(s, range, sphere, touching, opened);
+  }
   if (n_pending > 0) flush();
 }
 
@@ -532,12 +557,34 @@ void DemStepper::add_wall_forces(SimulationState& s, int w, int begin, int end) 
   const int slot = walls_.slot[w];
   std::vector<std::uint8_t>& touching = s.walls.touching[slot];
   const double* c_axis = p.position.component(axis);
-  for (int i = begin; i < end; ++i) {
+  // First the few spheres that touch the wall or just left it, found without a branch per
+  // sphere (a mispredicted test cost more than the contacts), then those one at a time.
+  constexpr int kBlock = 256;
+  int candidates[kBlock];
+  for (int block = begin; block < end; block += kBlock) {
+    const int block_end = std::min(end, block + kBlock);
+    int n = 0;
+    for (int i = block; i < block_end; ++i) {
+      candidates[n] = i;
+      n += (contact::wall_overlap(wall, c_axis[i], p.radius[i]) > 0.0) | (touching[i] != 0);
+    }
+    for (int q = 0; q < n; ++q) add_wall_contact<Law>(s, w, candidates[q]);
+  }
+}
+
+template <typename Law>
+void DemStepper::add_wall_contact(SimulationState& s, int w, int i) const {
+  auto& p = s.particles;
+  const contact::Wall& wall = walls_.walls[w];
+  const int axis = wall.axis;
+  const int slot = walls_.slot[w];
+  std::vector<std::uint8_t>& touching = s.walls.touching[slot];
+  {
     const double r = p.radius[i];
-    const double overlap = contact::wall_overlap(wall, c_axis[i], r);
+    const double overlap = contact::wall_overlap(wall, p.position.component(axis)[i], r);
     if (overlap <= 0.0) {
       if (touching[i]) s.walls.clear(slot, i);
-      continue;
+      return;
     }
     const contact::PairCoefficients& c = coefficients_.wall(p.material[i]);
     const Vec3 v = p.velocity[i];

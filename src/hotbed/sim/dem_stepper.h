@@ -129,8 +129,11 @@ class DemStepper {
   /// materials).
   template <typename Law>
   void add_wall_forces(SimulationState& s, int w, int begin, int end) const;
-  /// Damping constants of every list entry and of every sphere against the walls
-  /// (Law::Damping::pair_constant), recomputed after each list build.
+  /// The contact of sphere i with wall w, or the end of it.
+  template <typename Law>
+  void add_wall_contact(SimulationState& s, int w, int i) const;
+  /// The owner column of the list entries, the damping constants of every entry and of every
+  /// sphere against the walls (Law::Damping::pair_constant), recomputed after each list build.
   template <typename Law>
   void update_damping_constants(const SimulationState& s);
   /// The coefficients of the pair of materials (a, b).
@@ -164,6 +167,9 @@ class DemStepper {
   PairBatchKernel batch_kernel_;      ///< for the ISA chosen at construction
   PlateWallKernel plate_kernel_;      ///< likewise
   SpherePassKernels sphere_kernels_;  ///< likewise
+  // The half list as index columns beside the list's partners (VerletList::neighbors): the
+  // owner i of each entry, and the entry's damping constant.
+  std::vector<std::int32_t> entry_owner_;
   std::vector<double> pair_damping_;  ///< per list entry
   std::vector<double> wall_damping_;  ///< per sphere
   std::int64_t damping_list_builds_ = -1;

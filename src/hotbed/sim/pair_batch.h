@@ -1,8 +1,11 @@
 #pragma once
-// Sphere–sphere contacts evaluated in batches: the pair loop gathers up to kCapacity touching
-// contacts of its range into columns (one array per component), one call of the batch kernel
-// evaluates the contact law on all of them, and the loop then adds the forces in list order,
-// calling the contact hooks (contact_hooks.h) on the way. The kernel is one loop over the
+// Sphere–sphere contacts evaluated in batches: the pair loop walks its range of the half list
+// entry by entry through the list's index columns (owner i, partner j) without a branch on
+// whether a pair touches, keeping up to kCapacity touching contacts as (i, j, entry k) with
+// d = x_j − x_i; it then loads their radii, velocities, damping constants and histories from the
+// store's columns into the batch's (one array per component), one call of the batch kernel
+// evaluates the contact law on all of them, and the loop adds the forces in list order, calling
+// the contact hooks (contact_hooks.h) on the way. The kernel is one loop over the
 // columns with no branch GCC cannot if-convert, so it runs in SIMD lanes: 8 contacts at a time
 // with AVX-512, 4 with AVX2, 2 with SSE2. Every lane computes the same IEEE operations in the
 // same order as the scalar kernel (contact_law.h with PlainVec3), and the forces are summed in
@@ -21,6 +24,9 @@ namespace hotbed::sim {
 
 struct PairBatch {
   static constexpr int kCapacity = 64;
+  // The contact's spheres i < j and list entry k (the loop's, the kernel does not read them).
+  alignas(64) std::int32_t i[kCapacity], j[kCapacity];
+  alignas(64) std::int64_t k[kCapacity];
   // Inputs, per contact: d = x_j − x_i [m], r_i + r_j, r_i, r_j [m], velocities [m/s],
   // angular velocities [rad/s], the damping constant of the entry.
   alignas(64) double dx[kCapacity], dy[kCapacity], dz[kCapacity];
