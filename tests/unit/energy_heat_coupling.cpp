@@ -272,3 +272,45 @@ TEST(HeatCoupling, CompatibilityChecksGridAndMaterials) {
   EXPECT_EQ(p.temperature[3], t3);
   EXPECT_EQ(p.heat_sum[3], 0.0);
 }
+
+// The sub-step decay is kept from the first sub-step after a freeze: a freeze with new
+// conductances (the gas changed), a reordering of the spheres and a new step size must each
+// be followed, exactly as if the decay were evaluated at every sub-step.
+TEST(HeatCoupling, KeptDecayFollowsEachFreezeReorderingAndStep) {
+  const gas::GasGrid g;
+  particles::ParticleStore p = random_bed(7, 600);
+  gas::GasField f = bed_gas(g, p);
+  coupling::DragCoupling drag(g, kRho, kMu, params::DragModel::kGidaspow, kFloor);
+  const HeatCoupling c = coupling_of(g);
+  const double cp[2] = {2010.0, 1500.0};
+  // The reference: lumped_heating_step per sphere and sub-step from what the store holds.
+  const auto expected_after = [&](const particles::ParticleStore& before, double dt) {
+    std::vector<double> t(before.size());
+    for (std::size_t i = 0; i < before.size(); ++i)
+      t[i] = lumped_heating_step(before.temperature[i], before.gas_temperature[i],
+                                 before.heat_coefficient[i],
+                                 before.mass[i] * cp[before.material[i]], dt)
+                 .temperature;
+    return t;
+  };
+  const auto check = [&](double dt, const char* when) {
+    const std::vector<double> expected = expected_after(p, dt);
+    c.add_heat(p, dt);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      ASSERT_EQ(p.temperature[i], expected[i]) << when << ", sphere " << i;
+  };
+  drag.freeze(f, p);
+  c.freeze(f, p);
+  check(5e-7, "first sub-step");
+  check(5e-7, "second sub-step");
+  for (double& w : f.w) w *= 2.0;  // faster gas: larger conductances
+  drag.freeze(f, p);
+  c.freeze(f, p);
+  check(5e-7, "after the second freeze");
+  std::vector<std::int32_t> reversed(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k)
+    reversed[k] = static_cast<std::int32_t>(p.size() - 1 - k);
+  p.permute(reversed);
+  check(5e-7, "after a reordering");
+  check(1e-6, "with a new step");
+}
