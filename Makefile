@@ -26,13 +26,15 @@ test-slow: build
 demo: build
 	@deploy/demo.sh $(BUILD) $(OUT)
 
-# Every figure of docs/performance.md (about 50 minutes on two cores).
+# Every figure of docs/performance.md (about 40 minutes on two cores). BASE_CLI, a `hotbed`
+# built from an earlier commit, adds the full model's comparison with it.
 bench: build
 	@for p in lammps liggghts; do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | \
 	  grep -q "install ok installed" || DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$p; done
 	@bench/side_by_side.sh 3
-	@bench/coupled_reference.sh 0.05 3 1 2
+	@BASE_CLI="$(BASE_CLI)" bench/coupled_reference.sh 0.02 3 1 2
 	@bench/growth.sh 3 1 2
+	@for t in 1 2; do $(BUILD)/bench/memory_bandwidth $$t; done
 	@bench/cost_estimate.sh 2
 
 SOURCES = $(shell git ls-files '*.cpp' '*.h' 2>/dev/null)

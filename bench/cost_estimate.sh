@@ -5,6 +5,8 @@
 # cases/paper_110C.json (its settling), stops the server, then runs both with `hotbed run` on
 # the same number of threads and prints, per case,
 #   case estimate_s measured_s error_percent
+# once for the calibrated model and once for what the server said before its calibration was
+# done (the built-in rates, sim::built_in_cost_model).
 # usage: bench/cost_estimate.sh [THREADS]          (default 2)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -17,11 +19,6 @@ port=$((20000 + RANDOM % 20000))
 "$build/server/hotbed-server" --listen "127.0.0.1:$port" --data "$work/data" \
   --threads "$threads" > "$work/server.log" 2>&1 &
 server_pid=$!
-for _ in $(seq 1 600); do
-  grep -q "^correction" "$work/data/cost_model.txt" 2>/dev/null && break
-  sleep 0.1
-done
-grep -q "^correction" "$work/data/cost_model.txt" || { cat "$work/server.log" >&2; exit 1; }
 export HOTBED_SERVER="127.0.0.1:$port"
 paper_first_second=(--set numerics.duration_s=0.0001)
 estimate() {  # CASE [--set ...]: the estimate in seconds
@@ -30,6 +27,20 @@ import json, sys
 e = json.loads(sys.stdin.read())["estimate"]
 print(e.get("wall_seconds_estimate", e.get("wallSecondsEstimate")))'
 }
+# First what a fresh server says while it calibrates (the built-in rates), as soon as it answers.
+for _ in $(seq 1 100); do
+  "$build/client/hotbed" validate "$here/../cases/demo.json" --json > /dev/null 2>&1 && break
+  sleep 0.05
+done
+grep -q "^correction" "$work/data/cost_model.txt" 2>/dev/null &&
+  echo "# the calibration finished before the first estimate: no built-in estimate" >&2
+demo_before=$(estimate "$here/../cases/demo.json")
+paper_before=$(estimate "$here/../cases/paper_110C.json" "${paper_first_second[@]}")
+for _ in $(seq 1 600); do
+  grep -q "^correction" "$work/data/cost_model.txt" 2>/dev/null && break
+  sleep 0.1
+done
+grep -q "^correction" "$work/data/cost_model.txt" || { cat "$work/server.log" >&2; exit 1; }
 demo_estimate=$(estimate "$here/../cases/demo.json")
 paper_estimate=$(estimate "$here/../cases/paper_110C.json" "${paper_first_second[@]}")
 kill "$server_pid"; wait "$server_pid" 2>/dev/null || true; server_pid=""
@@ -47,3 +58,7 @@ print(f"{n} {e:.1f} {m:.1f} {100 * (e - m) / m:+.1f}")' "$@"
 echo "# case estimate_s measured_s error_percent (threads $threads)"
 report demo "$demo_estimate" "$demo_measured"
 report paper_110C_first_second "$paper_estimate" "$paper_measured"
+echo "# before the calibration (built-in rates)"
+report demo "$demo_before" "$demo_measured"
+report paper_110C_first_second "$paper_before" "$paper_measured"
+echo "# calibrated: $(grep '^rate' "$work/data/cost_model.txt" | tr '\n' ' ')"

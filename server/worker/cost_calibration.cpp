@@ -79,8 +79,10 @@ void CostCalibration::store_locked() const {
 std::optional<double> CostCalibration::estimate(const params::CaseParams& p,
                                                 std::int64_t particles) const {
   std::lock_guard lock(mutex_);
-  if (!model_) return std::nullopt;
-  return sim::estimate_seconds(*model_, sim::case_work(p, particles, threads_per_job_));
+  // Until this machine's own calibration is done, the engine's rates on the reference machine.
+  static const sim::CostModel built_in = sim::built_in_cost_model();
+  return sim::estimate_seconds(model_ ? *model_ : built_in,
+                               sim::case_work(p, particles, threads_per_job_));
 }
 
 void CostCalibration::job_completed(const params::CaseParams& p, const sim::RunSummary& summary) {

@@ -4,8 +4,9 @@
 //
 // At start the model is read from DATA/cost_model.txt when it was calibrated on this machine;
 // otherwise a background thread runs the calibration beds (a few seconds, at one thread and at
-// the threads each job gets) and stores the result there. Until a model exists, estimates fall
-// back to the measured throughput (ServiceOptions::throughput). Every completed, unresumed job
+// the threads each job gets) and stores the result there. Until a model exists, estimates use
+// the engine's built-in rates (sim::built_in_cost_model, measured on the project's reference
+// machine), by phase and team as the calibrated model does. Every completed, unresumed job
 // then folds its measured wall time into the model's correction, and the file is rewritten.
 // Thread-safe.
 
@@ -29,8 +30,8 @@ class CostCalibration {
   CostCalibration(const CostCalibration&) = delete;
   CostCalibration& operator=(const CostCalibration&) = delete;
 
-  /// Estimated wall seconds of a case with `particles` spheres on one worker; empty while the
-  /// model is not calibrated yet.
+  /// Estimated wall seconds of a case with `particles` spheres on one worker: with the built-in
+  /// rates while the model is not calibrated yet.
   std::optional<double> estimate(const params::CaseParams& p, std::int64_t particles) const;
   /// A job of `p` ran to its end from its start in `summary.wall_seconds`.
   void job_completed(const params::CaseParams& p, const sim::RunSummary& summary);

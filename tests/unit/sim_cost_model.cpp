@@ -58,6 +58,24 @@ TEST(CostModel, TeamSizesBetweenCalibratedOnesInterpolateTheSpeed) {
   EXPECT_EQ(m.at(1).full_seconds_per_step, 2e-7);
 }
 
+TEST(CostModel, BuiltInRatesTellPhasesAndTeamsApart) {
+  // What a server estimates before its own calibration is done.
+  const CostModel m = built_in_cost_model();
+  ASSERT_EQ(m.rates.size(), 2u);
+  EXPECT_EQ(m.correction, 1.0);
+  for (const CostRates& r : m.rates) {
+    EXPECT_GT(r.dem_seconds_per_step, 1e-9);  // no engine does a particle-step in a nanosecond
+    EXPECT_LT(r.dem_seconds_per_step, r.full_seconds_per_step) << "gas, heat, bridges cost";
+  }
+  EXPECT_LT(m.at(2).dem_seconds_per_step, m.at(1).dem_seconds_per_step) << "two threads help";
+  params::CaseParams p;  // the paper's case: 1 s of DEM-only settling, then the full model
+  const CaseWork w = case_work(p, 5000, 2);
+  EXPECT_DOUBLE_EQ(
+      estimate_seconds(m, w),
+      static_cast<double>(w.dem_particle_steps) * m.rates[1].dem_seconds_per_step +
+          static_cast<double>(w.full_particle_steps) * m.rates[1].full_seconds_per_step);
+}
+
 TEST(CostModel, FinishedJobsRefineTheCorrection) {
   CostModel m = two_rates();
   refine(m, 100.0, 150.0);  // the first job sets it

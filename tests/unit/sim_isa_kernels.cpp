@@ -96,8 +96,7 @@ TEST(PlateWalls, EveryIsaEqualsTheScalarPlaneContactBitForBit) {
           expected_history.clear(2, i);
           continue;
         }
-        Vec3 shear = expected_history.shear[2][i], f = expected.force[i],
-             tq = expected.torque[i];
+        Vec3 shear = expected_history.shear[2][i], f = expected.force[i], tq = expected.torque[i];
         contact::plane_contact<Law, 1>(c, plate.outward, overlap, r, damping[i],
                                        expected.velocity[i], expected.angular_velocity[i], dt,
                                        shear, f, tq);

@@ -21,6 +21,11 @@ namespace fs = std::filesystem;
 // allocations are a small part of the time.
 constexpr double kDemSeconds = 0.01, kFullSeconds = 0.01, kTimeStep = 1e-6;
 
+// The calibration as this engine measured it on the project's 2-core machine, teams 1 and 2
+// [s per particle-step] (docs/performance.md, cost estimates).
+constexpr double kBuiltInDemSeconds[2] = {6.66e-8, 4.16e-8};
+constexpr double kBuiltInFullSeconds[2] = {7.66e-8, 5.41e-8};
+
 }  // namespace
 
 params::CaseParams calibration_case(bool full, const std::string& bed_csv) {
@@ -69,6 +74,14 @@ Result<double> seconds_per_particle_step(const params::CaseParams& p, int team, 
 }
 
 }  // namespace
+
+CostModel built_in_cost_model() {
+  // Seconds per particle-step, DEM only and full model (docs/performance.md, cost estimates).
+  return CostModel{{CostRates{1, kBuiltInDemSeconds[0], kBuiltInFullSeconds[0]},
+                    CostRates{2, kBuiltInDemSeconds[1], kBuiltInFullSeconds[1]}},
+                   1.0,
+                   0};
+}
 
 CostRates CostModel::at(int team) const {
   if (rates.empty()) return {};

@@ -40,6 +40,12 @@ struct CostModel {
   CostRates at(int team) const;
 };
 
+/// The rates of this engine on the project's 2-core x86-64 machine (docs/performance.md, the
+/// calibration bed at teams of 1 and 2), no correction: a server's estimates until its own
+/// calibration is done, so that even its first answers tell the DEM-only phases from the
+/// coupled ones and one thread from two.
+CostModel built_in_cost_model();
+
 /// A case's work by phase.
 struct CaseWork {
   std::int64_t dem_particle_steps = 0;   ///< with the gas off
