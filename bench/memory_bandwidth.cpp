@@ -26,8 +26,8 @@ double triad_gb_per_s(std::size_t n, int threads, int reps) {
     const auto start = std::chrono::steady_clock::now();
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + s * c[i];
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                              .count());
+    best = std::min(
+        best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   if (a[n / 2] != 7.0) std::fprintf(stderr, "triad went wrong\n");
   return 24.0 * static_cast<double>(n) / best * 1e-9;

@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "contact_laws.h"
 #include "hotbed/contact/contact_law.h"
 #include "hotbed/contact/contact_law_builder.h"
 #include "hotbed/contact/law_registry.h"
@@ -35,14 +36,6 @@ std::vector<Isa> isas() {
   return all;
 }
 
-struct LawNames {
-  const char *normal, *damping, *tangential;
-};
-constexpr LawNames kLaws[] = {{"linear", "linear", "linear_history"},
-                              {"linear", "tsuji", "linear_history"},
-                              {"linear", "linear", "mindlin"},
-                              {"hertz", "tsuji", "mindlin"}};
-
 // 61 spheres (not a multiple of any vector width) in a 1 mm gap, some pressed into the plate
 // at y = 0, some clear of it; random motion, forces already summed, and histories.
 particles::ParticleStore random_spheres(std::mt19937_64& rng, std::vector<double>& damping) {
@@ -67,14 +60,11 @@ TEST(PlateWalls, EveryIsaEqualsTheScalarPlaneContactBitForBit) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const contact::Wall plate{1, 0.0, -1.0};  // y = 0, bounding y from below
   const double dt = 1e-6;
-  for (const LawNames& names : kLaws) {
-    params::ContactParams cp;
-    cp.normal_model = names.normal;
-    cp.damping_model = names.damping;
-    cp.tangential_model = names.tangential;
-    contact::LawChoice law;
-    ASSERT_TRUE(contact::choose_law(cp, law).empty());
-    const contact::PairCoefficients c = contact::pair_coefficients(cp, 2e8, 0.4, 2e8, 0.4, 0.3);
+  for (const test_support::LawNames& names : test_support::kLaws) {
+    const auto chosen = test_support::chosen_law(names);
+    ASSERT_TRUE(chosen.has_value()) << names.normal << "/" << names.damping;
+    const contact::LawChoice& law = chosen->law;
+    const contact::PairCoefficients& c = chosen->coefficients;
     std::vector<double> damping;
     const particles::ParticleStore start = random_spheres(rng, damping);
     contact::WallHistory start_history;

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "contact_laws.h"
 #include "hotbed/contact/contact_law.h"
 #include "hotbed/contact/contact_law_builder.h"
 #include "hotbed/contact/law_registry.h"
@@ -22,15 +23,6 @@ using namespace hotbed::sim;
 namespace {
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-struct LawNames {
-  const char *normal, *damping, *tangential;
-};
-constexpr LawNames kLaws[] = {{"linear", "linear", "linear_history"},
-                              {"linear", "tsuji", "linear_history"},
-                              {"linear", "linear", "mindlin"},
-                              {"linear", "tsuji", "mindlin"},
-                              {"hertz", "tsuji", "mindlin"}};
 
 // A batch of overlapping pairs with random kinematics; half with a stored history large
 // enough to slide.
@@ -62,14 +54,11 @@ TEST(PairBatch, EveryIsaEqualsTheScalarKernelBitForBit) {
   if (selected_isa() == Isa::kAvx512) isas.push_back(Isa::kAvx512);
   std::mt19937_64 rng(7);
   const int n = 61;  // not a multiple of any vector width: the remainder loop runs too
-  for (const LawNames& names : kLaws) {
-    params::ContactParams p;
-    p.normal_model = names.normal;
-    p.damping_model = names.damping;
-    p.tangential_model = names.tangential;
-    contact::LawChoice law;
-    ASSERT_TRUE(contact::choose_law(p, law).empty());
-    const contact::PairCoefficients c = contact::pair_coefficients(p, 2e8, 0.4, 2e8, 0.4, 0.3);
+  for (const test_support::LawNames& names : test_support::kLaws) {
+    const auto chosen = test_support::chosen_law(names);
+    ASSERT_TRUE(chosen.has_value()) << names.normal << "/" << names.damping;
+    const contact::LawChoice& law = chosen->law;
+    const contact::PairCoefficients& c = chosen->coefficients;
     const PairBatch input = random_batch(rng, n);
     // The reference: the scalar kernel on Eigen vectors, one contact at a time.
     std::vector<contact::ContactForce> expected(n);

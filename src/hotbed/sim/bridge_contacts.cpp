@@ -30,7 +30,9 @@ void BridgeContacts::refresh_growth_factors(const particles::ParticleStore& p, i
     const double t = p.temperature[i];
     if (t == factor_temperature_[id]) continue;
     factor_temperature_[id] = t;
-    growth_factor_[id] = bridges::growth_factor(t, materials_[p.material[i]]);
+    // At or below the softening point no neck grows (grow_neck): no factor needed.
+    const bridges::BridgeMaterial& m = materials_[p.material[i]];
+    growth_factor_[id] = t > m.softening_temperature ? bridges::growth_factor(t, m) : 0.0;
   }
 }
 

@@ -21,10 +21,11 @@ namespace fs = std::filesystem;
 // allocations are a small part of the time.
 constexpr double kDemSeconds = 0.01, kFullSeconds = 0.01, kTimeStep = 1e-6;
 
-// The calibration as this engine measured it on the project's 2-core machine, teams 1 and 2
-// [s per particle-step] (docs/performance.md, cost estimates).
-constexpr double kBuiltInDemSeconds[2] = {6.66e-8, 4.16e-8};
-constexpr double kBuiltInFullSeconds[2] = {7.66e-8, 5.41e-8};
+// The calibration as this engine measured it on the project's 2-core machine, teams 1 and 2,
+// the mean of two calibrations of 2026-12-21 [s per particle-step] (docs/performance.md, cost
+// estimates).
+constexpr double kBuiltInDemSeconds[2] = {6.64e-8, 4.80e-8};
+constexpr double kBuiltInFullSeconds[2] = {7.43e-8, 5.56e-8};
 
 }  // namespace
 

@@ -394,23 +394,20 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
     const Vec3Column& w = p.angular_velocity;
     const double* damping = pair_damping_.data();
     const double* shear = h.shear.data()->data();
+    const auto load = [](const Vec3Column& from, int i, double* x, double* y, double* z, int t) {
+      x[t] = from.x[i];
+      y[t] = from.y[i];
+      z[t] = from.z[i];
+    };
     for (int t = 0; t < n_batch; ++t) {
       const int i = b.i[t], j = b.j[t];
       const std::int64_t k = b.k[t];
       b.r_i[t] = radius[i];
       b.r_j[t] = radius[j];
-      b.v_ix[t] = v.x[i];
-      b.v_iy[t] = v.y[i];
-      b.v_iz[t] = v.z[i];
-      b.v_jx[t] = v.x[j];
-      b.v_jy[t] = v.y[j];
-      b.v_jz[t] = v.z[j];
-      b.w_ix[t] = w.x[i];
-      b.w_iy[t] = w.y[i];
-      b.w_iz[t] = w.z[i];
-      b.w_jx[t] = w.x[j];
-      b.w_jy[t] = w.y[j];
-      b.w_jz[t] = w.z[j];
+      load(v, i, b.v_ix, b.v_iy, b.v_iz, t);
+      load(v, j, b.v_jx, b.v_jy, b.v_jz, t);
+      load(w, i, b.w_ix, b.w_iy, b.w_iz, t);
+      load(w, j, b.w_jx, b.w_jy, b.w_jz, t);
       b.damping[t] = damping[k];
       b.sx[t] = shear[3 * k];
       b.sy[t] = shear[3 * k + 1];

@@ -45,6 +45,27 @@ bool first_half(const SphereColumns& c, const DriftCheck& check, int begin, int 
   return moved != 0;
 }
 
+namespace {
+
+// The second half kick of sphere i with force (fx, fy, fz) where `kicked`: every operand is
+// loaded unconditionally, so the selects need no masked loads and the loops vectorise.
+[[gnu::always_inline]] inline void half_kick(const SphereColumns& c, int i, double half,
+                                             bool kicked, double fx, double fy, double fz) {
+  const double a = half / c.mass[i];
+  const double b = half / c.inertia[i];
+  const double vx = c.vx[i], vy = c.vy[i], vz = c.vz[i];
+  const double wx = c.wx[i], wy = c.wy[i], wz = c.wz[i];
+  const double tx = c.tx[i], ty = c.ty[i], tz = c.tz[i];
+  c.vx[i] = kicked ? vx + a * fx : vx;
+  c.vy[i] = kicked ? vy + a * fy : vy;
+  c.vz[i] = kicked ? vz + a * fz : vz;
+  c.wx[i] = kicked ? wx + b * tx : wx;
+  c.wy[i] = kicked ? wy + b * ty : wy;
+  c.wz[i] = kicked ? wz + b * tz : wz;
+}
+
+}  // namespace
+
 void gravity_and_kick(const SphereColumns& c, const double* g, bool kick, int begin, int end,
                       double dt) {
   const double half = 0.5 * dt;
@@ -58,40 +79,14 @@ void gravity_and_kick(const SphereColumns& c, const double* g, bool kick, int be
     c.fx[i] = fx;
     c.fy[i] = fy;
     c.fz[i] = fz;
-    // Every operand loaded unconditionally: the selects then need no masked loads.
-    const bool kicked = kick & (c.body[i] < 0);
-    const double a = half / m;
-    const double b = half / c.inertia[i];
-    const double vx = c.vx[i], vy = c.vy[i], vz = c.vz[i];
-    const double wx = c.wx[i], wy = c.wy[i], wz = c.wz[i];
-    const double tx = c.tx[i], ty = c.ty[i], tz = c.tz[i];
-    c.vx[i] = kicked ? vx + a * fx : vx;
-    c.vy[i] = kicked ? vy + a * fy : vy;
-    c.vz[i] = kicked ? vz + a * fz : vz;
-    c.wx[i] = kicked ? wx + b * tx : wx;
-    c.wy[i] = kicked ? wy + b * ty : wy;
-    c.wz[i] = kicked ? wz + b * tz : wz;
+    half_kick(c, i, half, kick & (c.body[i] < 0), fx, fy, fz);
   }
 }
 
 void kick(const SphereColumns& c, int begin, int end, double dt) {
   const double half = 0.5 * dt;
 #pragma GCC ivdep
-  for (int i = begin; i < end; ++i) {
-    const bool free = c.body[i] < 0;
-    const double a = half / c.mass[i];
-    const double b = half / c.inertia[i];
-    const double vx = c.vx[i], vy = c.vy[i], vz = c.vz[i];
-    const double wx = c.wx[i], wy = c.wy[i], wz = c.wz[i];
-    const double fx = c.fx[i], fy = c.fy[i], fz = c.fz[i];
-    const double tx = c.tx[i], ty = c.ty[i], tz = c.tz[i];
-    c.vx[i] = free ? vx + a * fx : vx;
-    c.vy[i] = free ? vy + a * fy : vy;
-    c.vz[i] = free ? vz + a * fz : vz;
-    c.wx[i] = free ? wx + b * tx : wx;
-    c.wy[i] = free ? wy + b * ty : wy;
-    c.wz[i] = free ? wz + b * tz : wz;
-  }
+  for (int i = begin; i < end; ++i) half_kick(c, i, half, c.body[i] < 0, c.fx[i], c.fy[i], c.fz[i]);
 }
 
 }  // namespace hotbed::sim::HOTBED_ISA_NAMESPACE
