@@ -10,7 +10,8 @@
 // passes are templates over the law, called through contact::with_law each step.
 // Forces are accumulated per thread into private buffers over balanced ranges of the half
 // list and summed in thread order, so results depend on the thread count but never on the
-// scheduling.
+// scheduling. The passes over the spheres (walls, kicks, drift) are vector kernels over the
+// store's columns (sphere_passes.h, plate_walls.h), each thread on its own share of spheres.
 
 #include <cstdint>
 #include <vector>
@@ -112,7 +113,8 @@ class DemStepper {
   template <typename Law, typename Hooks>
   void range_one_by_one(SimulationState& s, const ForceRange& range, Hooks& hooks,
                         const ForceSink& sink);
-  /// One range's contacts in batches of the uniform material pair.
+  /// One range's contacts in batches of the uniform material pair: a branch-free walk of the
+  /// range's entries through the owner and partner columns, then the batch (pair_batch.h).
   template <typename Hooks>
   void range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks,
                      const ForceSink& sink, PairBatch& batch);
