@@ -50,8 +50,6 @@ DemStepper::ForceSink DemStepper::ForceSink::of(Vec3Column& force, Vec3Column& t
           torque.x.data(), torque.y.data(), torque.z.data()};
 }
 
-namespace {}  // namespace
-
 DemStepper::DemStepper(const params::CaseParams& p, int threads)
     : isa_(selected_isa()),
       coefficients_(contact::make_coefficients(p.contact, p.materials)),
@@ -157,9 +155,9 @@ bool DemStepper::integrate_first_half(SimulationState& s) {
   const auto& x_build = s.neighbors.positions_at_build();
   const double outlet = box_hi_.z();
   bool moved_far = x_build.size() != p.size();
+  const SphereColumns columns = SphereColumns::of(p);
   if (!moved_far) {
     // The displacement check of the Verlet list rides along with the drift.
-    const SphereColumns columns = SphereColumns::of(p);
     const DriftCheck check{x_build.x.data(), x_build.y.data(), x_build.z.data(),
                            0.25 * s.neighbors.skin() * s.neighbors.skin(), outlet};
 #pragma omp parallel num_threads(team_) reduction(|| : moved_far)
@@ -169,7 +167,6 @@ bool DemStepper::integrate_first_half(SimulationState& s) {
     }
   } else {
     // No list to check against (before the first build): drift only.
-    const SphereColumns columns = SphereColumns::of(p);
     const DriftCheck none{p.position.x.data(), p.position.y.data(), p.position.z.data(), 1e300,
                           1e300};
     sphere_kernels_.first_half(columns, none, 0, n, dt_);
@@ -304,9 +301,9 @@ void DemStepper::pair_loop(SimulationState& s, MakeHooks make_hooks) {
   }
 }
 
-template <typename Sphere, typename Touching, typename Opened>
-void DemStepper::walk_range(SimulationState& s, const ForceRange& range, Sphere sphere,
-                            Touching touching, Opened opened) {
+template <typename Touching, typename Opened>
+void DemStepper::walk_range(SimulationState& s, const ForceRange& range, Touching touching,
+                            Opened opened) {
   const auto& p = s.particles;
   const auto& list = s.neighbors;
   auto& h = s.pairs;
@@ -317,7 +314,6 @@ void DemStepper::walk_range(SimulationState& s, const ForceRange& range, Sphere 
     const double xi = x[i], yi = y[i], zi = z[i];
     const double ri = p.radius[i];
     const int body_i = p.body[i];
-    sphere(i);
     const auto neighbors = list.neighbors_of(i);
     const std::int64_t first = list.offset(i);
     for (std::size_t m = 0; m < neighbors.size(); ++m) {
@@ -368,8 +364,7 @@ void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, H
                   contact::reduced_radius(p.radius[i], p.radius[j]));
     h.clear(k);
   };
-  walk_range(
-      s, range, [](int) {}, touching, opened);
+  walk_range(s, range, touching, opened);
 }
 
 template <typename Hooks>
@@ -471,7 +466,7 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
     n_pending += touch | opened;
     if (same_body & was_touching) h.clear(k);  // no event: the pair is inside one agglomerate
     // The contact's state before the hooks see it; a pair that opened keeps its time for them.
-    touching[k] = touch ? 1 : (opened ? 1 : 0);
+    touching[k] = touch | opened;
     contact_time[k] += touch ? dt : 0.0;
     if (n_batch == PairBatch::kCapacity || n_pending == kMaxPending) flush();
   }
@@ -576,39 +571,37 @@ void DemStepper::add_wall_contact(SimulationState& s, int w, int i) const {
   const int axis = wall.axis;
   const int slot = walls_.slot[w];
   std::vector<std::uint8_t>& touching = s.walls.touching[slot];
-  {
-    const double r = p.radius[i];
-    const double overlap = contact::wall_overlap(wall, p.position.component(axis)[i], r);
-    if (overlap <= 0.0) {
-      if (touching[i]) s.walls.clear(slot, i);
-      return;
-    }
-    const contact::PairCoefficients& c = coefficients_.wall(p.material[i]);
-    const Vec3 v = p.velocity[i];
-    const Vec3 omega = p.angular_velocity[i];
-    Vec3 shear = s.walls.shear[slot][i];
-    Vec3 f = p.force[i];
-    Vec3 tq = p.torque[i];
-    const double damping = wall_damping_[i];
-    switch (axis) {
-      case 0:
-        contact::plane_contact<Law, 0>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear,
-                                       f, tq);
-        break;
-      case 1:
-        contact::plane_contact<Law, 1>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear,
-                                       f, tq);
-        break;
-      default:
-        contact::plane_contact<Law, 2>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear,
-                                       f, tq);
-        break;
-    }
-    s.walls.shear[slot][i] = shear;
-    touching[i] = 1;
-    p.force[i] = f;
-    p.torque[i] = tq;
+  const double r = p.radius[i];
+  const double overlap = contact::wall_overlap(wall, p.position.component(axis)[i], r);
+  if (overlap <= 0.0) {
+    if (touching[i]) s.walls.clear(slot, i);
+    return;
   }
+  const contact::PairCoefficients& c = coefficients_.wall(p.material[i]);
+  const Vec3 v = p.velocity[i];
+  const Vec3 omega = p.angular_velocity[i];
+  Vec3 shear = s.walls.shear[slot][i];
+  Vec3 f = p.force[i];
+  Vec3 tq = p.torque[i];
+  const double damping = wall_damping_[i];
+  switch (axis) {
+    case 0:
+      contact::plane_contact<Law, 0>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear, f,
+                                     tq);
+      break;
+    case 1:
+      contact::plane_contact<Law, 1>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear, f,
+                                     tq);
+      break;
+    default:
+      contact::plane_contact<Law, 2>(c, wall.outward, overlap, r, damping, v, omega, dt_, shear, f,
+                                     tq);
+      break;
+  }
+  s.walls.shear[slot][i] = shear;
+  touching[i] = 1;
+  p.force[i] = f;
+  p.torque[i] = tq;
 }
 
 }  // namespace hotbed::sim

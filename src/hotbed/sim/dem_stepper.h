@@ -102,13 +102,12 @@ class DemStepper {
   /// when one material pair serves every contact, else one contact at a time.
   template <typename Law, typename MakeHooks>
   void pair_loop(SimulationState& s, MakeHooks make_hooks);
-  /// Walks one range's half list: sphere(i) before the entries of sphere i;
+  /// Walks one range's half list sphere by sphere (the one-by-one loop):
   /// touching(i, j, k, d, r_i + r_j, |d|²) for each pair in contact; opened(i, j, k) for a pair
   /// that touched and no longer does (its history still there); a pair inside one body is
   /// cleared without either.
-  template <typename Sphere, typename Touching, typename Opened>
-  void walk_range(SimulationState& s, const ForceRange& range, Sphere sphere, Touching touching,
-                  Opened opened);
+  template <typename Touching, typename Opened>
+  void walk_range(SimulationState& s, const ForceRange& range, Touching touching, Opened opened);
   /// One range's contacts one at a time, any number of materials.
   template <typename Law, typename Hooks>
   void range_one_by_one(SimulationState& s, const ForceRange& range, Hooks& hooks,
