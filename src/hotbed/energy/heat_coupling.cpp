@@ -1,8 +1,6 @@
 #include "hotbed/energy/heat_coupling.h"
 
-#include <algorithm>
 #include <cstddef>
-#include <cstdint>
 #include <utility>
 
 #include "hotbed/coupling/drag_model.h"
@@ -90,9 +88,7 @@ void HeatCoupling::freeze(const gas::GasField& gas, particles::ParticleStore& p)
 void HeatCoupling::add_heat(particles::ParticleStore& p, double dt) const {
   const auto n = static_cast<std::ptrdiff_t>(p.size());
   if (!decay_valid_ || decay_dt_ != dt) {
-    std::int32_t max_id = -1;
-    for (std::int32_t id : p.id) max_id = std::max(max_id, id);
-    decay_by_id_.assign(static_cast<std::size_t>(max_id + 1), -1.0);
+    decay_by_id_.assign(p.id_bound(), -1.0);
     for_each_sphere(n, [&](std::ptrdiff_t i) {
       const double capacity = p.mass[i] * heat_capacity_of(p.material[i]);  // m c_p [J/K]
       decay_by_id_[p.id[i]] = lumped_heating_decay(p.heat_coefficient[i], capacity, dt);

@@ -79,11 +79,15 @@ void ParticleStore::select(std::span<const std::int32_t> old_of_new) {
   resize(kept);  // drops the tail, which held copies
 }
 
-std::vector<std::int32_t> ParticleStore::index_by_id() const {
-  // Ids are unique and below the case's sphere count; the ones that left leave gaps.
+std::size_t ParticleStore::id_bound() const {
   std::int32_t max_id = -1;
   for (std::int32_t i : id) max_id = std::max(max_id, i);
-  std::vector<std::int32_t> at(static_cast<std::size_t>(max_id + 1), -1);
+  return static_cast<std::size_t>(max_id + 1);
+}
+
+std::vector<std::int32_t> ParticleStore::index_by_id() const {
+  // Ids are unique and below the case's sphere count; the ones that left leave gaps.
+  std::vector<std::int32_t> at(id_bound(), -1);
   for (std::size_t i = 0; i < id.size(); ++i) at[id[i]] = static_cast<std::int32_t>(i);
   std::vector<std::int32_t> index;
   index.reserve(id.size());

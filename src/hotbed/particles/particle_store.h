@@ -85,6 +85,10 @@ class ParticleStore {
   /// was at old_of_new[k]; the others are gone (e.g. elutriated).
   void select(std::span<const std::int32_t> old_of_new);
 
+  /// One past the largest id (0 when empty): the size of a table indexed by sphere id, which
+  /// the engine's reordering and the spheres leaving do not disturb.
+  std::size_t id_bound() const;
+
   /// Indices of the spheres in id order: result[k] is the current index of the sphere with the
   /// k-th smallest id; while no sphere has left, that is result[id] = current index.
   std::vector<std::int32_t> index_by_id() const;

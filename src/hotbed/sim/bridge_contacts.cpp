@@ -1,6 +1,5 @@
 #include "hotbed/sim/bridge_contacts.h"
 
-#include <algorithm>
 #include <limits>
 
 namespace hotbed::sim {
@@ -15,9 +14,7 @@ BridgeContacts::BridgeContacts(const params::CaseParams& p)
 }
 
 void BridgeContacts::refresh_growth_factors(const particles::ParticleStore& p, int threads) {
-  std::int32_t max_id = -1;
-  for (std::int32_t id : p.id) max_id = std::max(max_id, id);
-  const auto ids = static_cast<std::size_t>(max_id + 1);
+  const std::size_t ids = p.id_bound();
   if (growth_factor_.size() < ids) {
     growth_factor_.resize(ids, 0.0);
     factor_temperature_.resize(ids, std::numeric_limits<double>::quiet_NaN());  // none yet
