@@ -37,6 +37,17 @@ p110_4umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=1.
 p110_2umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=0.92 numerics.duration_s=2
 p110_5umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=2.3 numerics.duration_s=2
 RUNS
+  # The step convergence of §2: each seed settles itself at its own step, then 2 s of gas.
+  for step in 5e-7 1e-6 2e-6 4e-6; do
+    for seed in 1 2 3; do
+      echo "conv_${step}_s${seed}|paper_110C.json|seed=${seed} numerics.dem_time_step_s=${step} numerics.duration_s=2"
+    done
+  done
+  for step in 5e-7 4e-6; do
+    for seed in 1 2; do
+      echo "conv130_${step}_s${seed}|paper_130C.json|seed=${seed} numerics.dem_time_step_s=${step} numerics.duration_s=2"
+    done
+  done
 }
 
 if [ "${1:-}" = "--list" ]; then runs | cut -d'|' -f1; exit 0; fi

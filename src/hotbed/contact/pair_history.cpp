@@ -10,6 +10,8 @@ void PairHistory::reset(std::size_t entries) {
   touching.assign(entries, 0);
   neck_squared.assign(entries, 0.0);
   delta_max.assign(entries, 0.0);
+  overlap_last.assign(entries, 0.0);
+  overlap_before.assign(entries, 0.0);
 }
 
 void PairHistory::remap(const std::vector<std::int64_t>& old_offsets,
@@ -39,6 +41,8 @@ void PairHistory::remap(const std::vector<std::int64_t>& old_offsets,
         next.touching[target] = 1;
         next.neck_squared[target] = neck_squared[k];
         next.delta_max[target] = delta_max[k];
+        next.overlap_last[target] = overlap_last[k];
+        next.overlap_before[target] = overlap_before[k];
         break;
       }
     }

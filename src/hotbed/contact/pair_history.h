@@ -3,10 +3,13 @@
 // carried across neighbour rebuilds: a pair keeps its history as long as it stays in contact.
 // Fields: shear — tangential displacement δt [m]; contact_time — time in contact [s];
 // touching — 1 while the spheres overlap; with solid bridges (bridges/bridge_lifecycle.h)
-// neck_squared — the bridge's neck x² [m²] and delta_max — the largest overlap so far [m].
+// neck_squared — the bridge's neck x² [m²], delta_max — the largest overlap so far [m], and
+// overlap_last, overlap_before — the overlap at the previous two steps in contact [m], from
+// which the peak between the steps is interpolated (bridges/overlap_peak.h).
 
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "hotbed/core/vec3.h"
@@ -21,6 +24,8 @@ class PairHistory {
   std::vector<std::uint8_t> touching;
   std::vector<double> neck_squared;
   std::vector<double> delta_max;
+  std::vector<double> overlap_last;
+  std::vector<double> overlap_before;
 
   std::size_t size() const { return touching.size(); }
 
@@ -42,6 +47,8 @@ class PairHistory {
     touching[k] = 0;
     neck_squared[k] = 0.0;
     delta_max[k] = 0.0;
+    overlap_last[k] = 0.0;
+    overlap_before[k] = 0.0;
   }
 
   /// Visits every field with its name (for checkpoints).
@@ -52,6 +59,14 @@ class PairHistory {
     visit("touching", std::span<std::uint8_t>(touching));
     visit("neck_squared", std::span<double>(neck_squared));
     visit("delta_max", std::span<double>(delta_max));
+    visit("overlap_last", std::span<double>(overlap_last));
+    visit("overlap_before", std::span<double>(overlap_before));
+  }
+
+  /// Fields a checkpoint written before they existed lacks; they read as zero (a peak between
+  /// the first two steps after the restart is then not interpolated).
+  static bool optional_field(std::string_view name) {
+    return name == "overlap_last" || name == "overlap_before";
   }
 };
 

@@ -77,6 +77,9 @@ Status read_fields(const Hdf5File& file, const std::string& group, Store& store)
   store.for_each_field([&](std::string_view name, auto&& field) {
     if (!status.ok()) return;
     const std::string path = group + "/" + std::string(name);
+    // A field added after the checkpoint was written keeps the zeros the store was sized with.
+    if constexpr (requires { Store::optional_field(name); })
+      if (Store::optional_field(name) && !file.exists(path)) return;
     if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field)>, Vec3Column>) {
       std::vector<Vec3> vectors(field.size());
       read_span(path, std::span<Vec3>(vectors));

@@ -1,9 +1,13 @@
 #pragma once
 // What the sphere–sphere loop calls besides the contact law (in the manner of LAMMPS' fix
 // hooks): one hook set per kind of step, chosen once per step, so the loop has no flags.
-//   on_contact(entry, i, j, δ, c, R*)  each step a pair touches; returns an extra pull [N]
-//                                      along the normal (towards j), 0 without bridges
-//   on_open(entry, i, j, c, R*)        once when a touching pair separates (not within a body)
+//   on_contact(entry, i, j, δ, τ, c, R*)  each step a pair touches, τ [s] of it in contact (the
+//                                         step, or its share after the contact began); returns
+//                                         an extra pull [N] along the normal (towards j), 0
+//                                         without bridges
+//   on_open(entry, i, j, c, R*, τ)        once when a touching pair separates (not within a
+//                                         body), τ [s] of the step still in contact
+// The shares come from contact/contact_timing.h, so contact times are physical times.
 // NoContactEvents: forces of the current positions only (before the first step);
 // ContactTimeEvents: a real step without bridges — records the durations of the contacts
 // that ended (Fig. 6); BridgeEvents<Normal>: a real step with bridges — also grows the necks,
@@ -34,24 +38,24 @@ struct ContactEvents {
 
 struct NoContactEvents {
   static constexpr bool kPulls = false;  ///< on_contact always returns 0
-  double on_contact(contact::PairHistory&, std::int64_t, int, int, double,
+  double on_contact(contact::PairHistory&, std::int64_t, int, int, double, double,
                     const contact::PairCoefficients&, double) {
     return 0.0;
   }
   void on_open(contact::PairHistory&, std::int64_t, int, int, const contact::PairCoefficients&,
-               double) {}
+               double, double) {}
 };
 
 struct ContactTimeEvents {
   static constexpr bool kPulls = false;
   ContactEvents& events;
-  double on_contact(contact::PairHistory&, std::int64_t, int, int, double,
+  double on_contact(contact::PairHistory&, std::int64_t, int, int, double, double,
                     const contact::PairCoefficients&, double) {
     return 0.0;
   }
   void on_open(contact::PairHistory& h, std::int64_t k, int, int, const contact::PairCoefficients&,
-               double) {
-    events.ended.push_back(h.contact_time[k]);
+               double, double time_in_contact) {
+    events.ended.push_back(h.contact_time[k] + time_in_contact);
   }
 };
 
@@ -61,11 +65,11 @@ struct BridgeEvents {
   ContactEvents& events;
   const BridgeContacts& bridges;
   const particles::ParticleStore& p;
-  double dt;
 
   double on_contact(contact::PairHistory& h, std::int64_t k, int i, int j, double overlap,
-                    const contact::PairCoefficients& c, double r_eff) {
-    const double pull = bridges.in_contact<Normal>(h, k, p, i, j, overlap, dt, c, r_eff);
+                    double time_in_contact, const contact::PairCoefficients& c, double r_eff) {
+    const double pull =
+        bridges.in_contact<Normal>(h, k, p, i, j, overlap, time_in_contact, c, r_eff);
     if (bridges.continuous()) {
       const bridges::Judgement now =
           bridges.during_contact<Normal>(h, k, p, i, j, overlap, c, r_eff);
@@ -78,9 +82,10 @@ struct BridgeEvents {
   }
   // The overlap returned to zero: sinter or break.
   void on_open(contact::PairHistory& h, std::int64_t k, int i, int j,
-               const contact::PairCoefficients& c, double r_eff) {
-    events.ended.push_back(h.contact_time[k]);
-    const bridges::Judgement judgement = bridges.at_separation<Normal>(h, k, p, i, j, c, r_eff);
+               const contact::PairCoefficients& c, double r_eff, double time_in_contact) {
+    events.ended.push_back(h.contact_time[k] + time_in_contact);
+    const bridges::Judgement judgement =
+        bridges.at_separation<Normal>(h, k, p, i, j, c, r_eff, time_in_contact);
     if (judgement.outcome != bridges::BridgeOutcome::kNone) events.judged.push_back(judgement);
     if (judgement.outcome == bridges::BridgeOutcome::kSinter) events.sinters.push_back({i, j});
   }

@@ -7,6 +7,7 @@
 #include "hotbed/bodies/rigid_integration.h"
 #include "hotbed/contact/contact_law.h"
 #include "hotbed/contact/contact_law_builder.h"
+#include "hotbed/contact/contact_timing.h"
 #include "hotbed/neighbor/spatial_order.h"
 #include "hotbed/sim/elutriation.h"
 #include "hotbed/sim/thread_share.h"
@@ -120,6 +121,16 @@ std::vector<double> DemStepper::bridge_cohesion(const SimulationState& s) const 
     }
   }
   return forces;
+}
+
+double DemStepper::time_before_opening(const particles::ParticleStore& p, int i, int j) const {
+  const Vec3 d = p.position[j] - p.position[i];
+  const double dist = d.norm();
+  if (!(dist > 0.0)) return dt_;
+  const Vec3 normal = d / dist;
+  const double overlap = p.radius[i] + p.radius[j] - dist;
+  return dt_ * contact::end_fraction(
+                   overlap, contact::overlap_rate(normal, p.velocity[i], p.velocity[j]), dt_);
 }
 
 Status DemStepper::finish_bridges(SimulationState& s) {
@@ -242,7 +253,7 @@ void DemStepper::compute_pair_forces(SimulationState& s, bool advance, bool brid
   if (advance && bridging && bridges_.enabled()) {
     bridges_.refresh_growth_factors(s.particles, team_);
     pair_loop<Law>(s, [&](ContactEvents& e) {
-      return BridgeEvents<typename Law::Normal>{e, bridges_, s.particles, dt_};
+      return BridgeEvents<typename Law::Normal>{e, bridges_, s.particles};
     });
   } else if (advance) {
     pair_loop<Law>(s, [](ContactEvents& e) { return ContactTimeEvents{e}; });
@@ -353,15 +364,22 @@ void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, H
     const contact::ContactForce f_c = contact::pair_contact<Law>(
         c, normal, overlap, ri, p.radius[j], p.velocity[i], p.velocity[j], p.angular_velocity[i],
         p.angular_velocity[j], damping[k], r_eff, dt_, h.shear[k]);
+    // A contact that began in this step counts only its share of it (contact_timing.h).
+    const double in_contact =
+        h.touching[k]
+            ? dt_
+            : dt_ * contact::onset_fraction(
+                        overlap, contact::overlap_rate(normal, p.velocity[i], p.velocity[j]), dt_);
     h.touching[k] = 1;
-    h.contact_time[k] += dt_;
+    h.contact_time[k] += in_contact;
     // A bridge pulls i towards j (the normal points from i to j).
-    const Vec3 f = f_c.force_on_i + hooks.on_contact(h, k, i, j, overlap, c, r_eff) * normal;
+    const Vec3 f =
+        f_c.force_on_i + hooks.on_contact(h, k, i, j, overlap, in_contact, c, r_eff) * normal;
     sink.add(i, j, f, f_c.torque_on_i, f_c.torque_on_j);
   };
   const auto opened = [&](int i, int j, std::int64_t k) {
     hooks.on_open(h, k, i, j, pair_coefficients(p.material[i], p.material[j]),
-                  contact::reduced_radius(p.radius[i], p.radius[j]));
+                  contact::reduced_radius(p.radius[i], p.radius[j]), time_before_opening(p, i, j));
     h.clear(k);
   };
   walk_range(s, range, touching, opened);
@@ -382,6 +400,7 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
   constexpr int kMaxPending = 2 * PairBatch::kCapacity;
   std::int64_t pending_k[kMaxPending];
   int pending_slot[kMaxPending];
+  bool pending_fresh[kMaxPending];  // a touching pair whose contact began in this step
   int n_pending = 0, n_batch = 0;
   const auto load_batch = [&] {
     const double* radius = p.radius.data();
@@ -417,16 +436,25 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
       const int i = owner[k], j = partner[k];
       const int t = pending_slot[q];
       if (t < 0) {
-        hooks.on_open(h, k, i, j, c, contact::reduced_radius(p.radius[i], p.radius[j]));
+        hooks.on_open(h, k, i, j, c, contact::reduced_radius(p.radius[i], p.radius[j]),
+                      time_before_opening(p, i, j));
         h.clear(k);
         continue;
       }
       h.shear[k] = Vec3(b.sx[t], b.sy[t], b.sz[t]);
       Vec3 f(b.fx[t], b.fy[t], b.fz[t]);
+      const Vec3 normal(b.nx[t], b.ny[t], b.nz[t]);
+      // A contact that began in this step counts only its share of it (contact_timing.h).
+      double in_contact = dt_;
+      if (pending_fresh[q]) {
+        const double rate = contact::overlap_rate(normal, Vec3(b.v_ix[t], b.v_iy[t], b.v_iz[t]),
+                                                  Vec3(b.v_jx[t], b.v_jy[t], b.v_jz[t]));
+        in_contact = dt_ * contact::onset_fraction(b.overlap[t], rate, dt_);
+        h.contact_time[k] = in_contact;
+      }
       // A bridge pulls i towards j (the normal points from i to j).
       if constexpr (Hooks::kPulls)
-        f += hooks.on_contact(h, k, i, j, b.overlap[t], c, b.r_eff[t]) *
-             Vec3(b.nx[t], b.ny[t], b.nz[t]);
+        f += hooks.on_contact(h, k, i, j, b.overlap[t], in_contact, c, b.r_eff[t]) * normal;
       sink.add(i, j, f, Vec3(b.t_ix[t], b.t_iy[t], b.t_iz[t]),
                Vec3(b.t_jx[t], b.t_jy[t], b.t_jz[t]));
     }
@@ -461,13 +489,15 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
     b.sum_r[n_batch] = sum_r;
     pending_k[n_pending] = k;
     pending_slot[n_pending] = touch ? n_batch : -1;
+    pending_fresh[n_pending] = touch & !was_touching;
     const bool opened = !touch & was_touching & !same_body;
     n_batch += touch;
     n_pending += touch | opened;
     if (same_body & was_touching) h.clear(k);  // no event: the pair is inside one agglomerate
-    // The contact's state before the hooks see it; a pair that opened keeps its time for them.
+    // The contact's state before the hooks see it; a pair that opened keeps its time for them,
+    // and the flush gives a contact that began in this step its share of the step.
     touching[k] = touch | opened;
-    contact_time[k] += touch ? dt : 0.0;
+    contact_time[k] += (touch & was_touching) ? dt : 0.0;
     if (n_batch == PairBatch::kCapacity || n_pending == kMaxPending) flush();
   }
   if (n_pending > 0) flush();

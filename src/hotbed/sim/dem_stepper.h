@@ -117,6 +117,9 @@ class DemStepper {
   template <typename Hooks>
   void range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks,
                      const ForceSink& sink, PairBatch& batch);
+  /// The share of the step [s] that the pair i, j, which has just stopped touching, was still
+  /// in contact (contact/contact_timing.h end_fraction).
+  double time_before_opening(const particles::ParticleStore& p, int i, int j) const;
   /// Hands the step's judged contacts to the state and merges the sintered pairs.
   Status finish_bridges(SimulationState& s);
   /// Sums the thread buffers, adds walls, gravity and `forcing`, and with `kick` the second
