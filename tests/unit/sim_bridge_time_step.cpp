@@ -7,7 +7,8 @@
 // t_c = π/(ω0 √(1 − ζ²)); the neck grows at dx²/dt = 3 γ r/(2 μ_p(T)) with r the reduced radius.
 //
 // Tolerances and why:
-//  - Contact time at the judgement, and so the neck (x² = rate · t_con): 1.5 % of t_c. Counted by whole
+//  - Contact time at the judgement, and so the neck (x² = rate · t_con): 1.5 % of t_c. Counted by
+//  whole
 //    steps they are off by up to Δt/2 (±5 % at 4e-6 s, with the phase); placed inside the step
 //    they keep only the integrator's own error on the collision, ω0 Δt = 0.32 at 4e-6 s, which
 //    changes the duration by about 1 %.
@@ -58,10 +59,10 @@ Collision collide(double dt, double v, double lead, double duration) {
   sim::SimulationState s = test_support::make_state(p);
   const double gap = v * lead;
   const Vec3 centre(0.005, 0.005, 0.005);
-  s.particles.add(centre - Vec3(kRadius + gap / 2, 0, 0), Vec3(v / 2, 0, 0), Vec3::Zero(),
-                  kRadius, kDensity, kHot, 0);
-  s.particles.add(centre + Vec3(kRadius + gap / 2, 0, 0), Vec3(-v / 2, 0, 0), Vec3::Zero(),
-                  kRadius, kDensity, kHot, 0);
+  s.particles.add(centre - Vec3(kRadius + gap / 2, 0, 0), Vec3(v / 2, 0, 0), Vec3::Zero(), kRadius,
+                  kDensity, kHot, 0);
+  s.particles.add(centre + Vec3(kRadius + gap / 2, 0, 0), Vec3(-v / 2, 0, 0), Vec3::Zero(), kRadius,
+                  kDensity, kHot, 0);
   sim::DemStepper stepper(p, 1);
   stepper.prepare(s);
   Collision c;
@@ -93,8 +94,8 @@ Oscillator contact_oscillator() {
   const params::CaseParams p = two_sphere_case(1e-6);
   const double mass = kDensity * 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3);
   const double e = p.contact.restitution;
-  const double zeta = -std::log(e) / std::sqrt(std::numbers::pi * std::numbers::pi +
-                                                std::log(e) * std::log(e));
+  const double zeta =
+      -std::log(e) / std::sqrt(std::numbers::pi * std::numbers::pi + std::log(e) * std::log(e));
   return {std::sqrt(p.contact.normal_stiffness / (mass / 2)), zeta};
 }
 
@@ -108,7 +109,8 @@ TEST(BridgeTimeStep, ContactTimeAndNeckOfACollisionAreTheSameAtEveryStep) {
   const double v = 0.01;  // m/s: a gentle collision of the bed
   // Peak of the damped oscillator δ = (v/ω_d) e^{−ζ ω0 t} sin(ω_d t), at tan(ω_d t) = ω_d/(ζ ω0).
   const double t_peak = std::atan2(omega_d, o.zeta * o.omega0) / omega_d;
-  const double peak = v / omega_d * std::exp(-o.zeta * o.omega0 * t_peak) * std::sin(omega_d * t_peak);
+  const double peak =
+      v / omega_d * std::exp(-o.zeta * o.omega0 * t_peak) * std::sin(omega_d * t_peak);
   for (double dt : kSteps) {
     for (double phase : {0.0, 0.25, 0.5, 0.75}) {
       SCOPED_TRACE(testing::Message() << "dt " << dt << " phase " << phase);
@@ -141,4 +143,37 @@ TEST(BridgeTimeStep, APairJustSlowEnoughIsHeldByItsBridgeAtEveryStep) {
     EXPECT_FALSE(fast.touching) << "separated: the bridge broke";
     EXPECT_FALSE(fast.sintered);
   }
+}
+
+TEST(BridgeTimeStep, ABridgeKeepsItsStateAcrossNeighbourRebuilds) {
+  // The same bridge-held pair at rest and carried along at 1 m/s: the carried one's list is
+  // rebuilt many times during the contact, and the contact laws see only relative motion, so
+  // its neck, δmax and contact time must be the resting pair's.
+  const double v = 0.97 * 4.8e-6, lead = 1.03e-4, duration = 2e-3, dt = 2e-6;
+  const auto held_pair = [&](double carry, int& builds) {
+    const params::CaseParams p = two_sphere_case(dt);
+    sim::SimulationState s = test_support::make_state(p);
+    const double gap = v * lead;
+    const Vec3 centre(0.002, 0.005, 0.005), drift(carry, 0, 0);
+    s.particles.add(centre - Vec3(kRadius + gap / 2, 0, 0), drift + Vec3(v / 2, 0, 0), Vec3::Zero(),
+                    kRadius, kDensity, kHot, 0);
+    s.particles.add(centre + Vec3(kRadius + gap / 2, 0, 0), drift - Vec3(v / 2, 0, 0), Vec3::Zero(),
+                    kRadius, kDensity, kHot, 0);
+    sim::DemStepper stepper(p, 1);
+    stepper.prepare(s);
+    const int before = s.neighbors.builds();
+    for (long n = 0; n < std::lround(duration / dt); ++n)
+      EXPECT_TRUE(stepper.step(s, nullptr, true).ok());
+    builds = s.neighbors.builds() - before;
+    EXPECT_TRUE(s.pairs.size() > 0 && s.pairs.touching[0]);
+    return std::vector<double>{s.pairs.neck_squared[0], s.pairs.delta_max[0],
+                               s.pairs.contact_time[0]};
+  };
+  int rebuilds_at_rest = 0, rebuilds_carried = 0;
+  const std::vector<double> rest = held_pair(0.0, rebuilds_at_rest);
+  const std::vector<double> carried = held_pair(1.0, rebuilds_carried);
+  EXPECT_EQ(rebuilds_at_rest, 0);
+  EXPECT_GT(rebuilds_carried, 5);
+  for (std::size_t q = 0; q < rest.size(); ++q)
+    EXPECT_NEAR(carried[q], rest[q], 1e-6 * std::abs(rest[q])) << "field " << q;
 }
