@@ -32,5 +32,6 @@ TEST(OverlapPeak, OnlyWhenTheMiddleSampleIsTheLargest) {
   EXPECT_EQ(interpolated_peak(3.0, 2.0, 1.0), 2.0) << "falling since before";
   EXPECT_EQ(interpolated_peak(0.0, 0.0, 0.0), 0.0) << "a fresh contact";
   EXPECT_GE(interpolated_peak(1.0, 2.0, 1.5), 2.0);
-  EXPECT_LE(interpolated_peak(1.0, 2.0, 1.5), 2.0 + (2.0 - 1.0) / 8 + 1e-12) << "within half a step";
+  EXPECT_LE(interpolated_peak(1.0, 2.0, 1.5), 2.0 + (2.0 - 1.0) / 8 + 1e-12)
+      << "within half a step";
 }

@@ -1,9 +1,9 @@
 // Where a contact starts and ends inside the step (contact/contact_timing.h): exact for a pair
 // that moves at constant speed, the whole step when the rate says the pair was not closing or
 // opening, and the sign of the overlap rate.
-#include <gtest/gtest.h>
-
 #include "hotbed/contact/contact_timing.h"
+
+#include <gtest/gtest.h>
 
 using namespace hotbed;
 using namespace hotbed::contact;
