@@ -123,6 +123,11 @@ std::vector<double> DemStepper::bridge_cohesion(const SimulationState& s) const 
   return forces;
 }
 
+double DemStepper::time_after_onset(double overlap, const Vec3& normal, const Vec3& v_i,
+                                    const Vec3& v_j) const {
+  return dt_ * contact::onset_fraction(overlap, contact::overlap_rate(normal, v_i, v_j), dt_);
+}
+
 double DemStepper::time_before_opening(const particles::ParticleStore& p, int i, int j) const {
   const Vec3 d = p.position[j] - p.position[i];
   const double dist = d.norm();
@@ -366,10 +371,7 @@ void DemStepper::range_one_by_one(SimulationState& s, const ForceRange& range, H
         p.angular_velocity[j], damping[k], r_eff, dt_, h.shear[k]);
     // A contact that began in this step counts only its share of it (contact_timing.h).
     const double in_contact =
-        h.touching[k]
-            ? dt_
-            : dt_ * contact::onset_fraction(
-                        overlap, contact::overlap_rate(normal, p.velocity[i], p.velocity[j]), dt_);
+        h.touching[k] ? dt_ : time_after_onset(overlap, normal, p.velocity[i], p.velocity[j]);
     h.touching[k] = 1;
     h.contact_time[k] += in_contact;
     // A bridge pulls i towards j (the normal points from i to j).
@@ -447,9 +449,8 @@ void DemStepper::range_batched(SimulationState& s, const ForceRange& range, Hook
       // A contact that began in this step counts only its share of it (contact_timing.h).
       double in_contact = dt_;
       if (pending_fresh[q]) {
-        const double rate = contact::overlap_rate(normal, Vec3(b.v_ix[t], b.v_iy[t], b.v_iz[t]),
-                                                  Vec3(b.v_jx[t], b.v_jy[t], b.v_jz[t]));
-        in_contact = dt_ * contact::onset_fraction(b.overlap[t], rate, dt_);
+        in_contact = time_after_onset(b.overlap[t], normal, Vec3(b.v_ix[t], b.v_iy[t], b.v_iz[t]),
+                                      Vec3(b.v_jx[t], b.v_jy[t], b.v_jz[t]));
         h.contact_time[k] = in_contact;
       }
       // A bridge pulls i towards j (the normal points from i to j).

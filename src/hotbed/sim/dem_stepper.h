@@ -117,6 +117,11 @@ class DemStepper {
   template <typename Hooks>
   void range_batched(SimulationState& s, const ForceRange& range, Hooks& hooks,
                      const ForceSink& sink, PairBatch& batch);
+  /// The share of the step [s] that a pair first seen touching at `overlap` [m] along `normal`
+  /// (from i to j), with velocities v_i, v_j [m/s], has been in contact (contact_timing.h
+  /// onset_fraction).
+  double time_after_onset(double overlap, const Vec3& normal, const Vec3& v_i,
+                          const Vec3& v_j) const;
   /// The share of the step [s] that the pair i, j, which has just stopped touching, was still
   /// in contact (contact/contact_timing.h end_fraction).
   double time_before_opening(const particles::ParticleStore& p, int i, int j) const;
