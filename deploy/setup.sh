@@ -8,7 +8,7 @@ packages=(cmake g++ make clang-format git openssl libgrpc++-dev protobuf-compile
           libeigen3-dev libhdf5-dev libspdlog-dev libgtest-dev libcli11-dev libsqlitecpp-dev
           libbenchmark-dev python3-grpcio python3-protobuf python3-h5py python3-numpy
           python3-matplotlib python3-venv python3-pip
-          munge slurm-wlm procps libcpp-httplib-dev prometheus-cpp-dev
+          munge slurm-wlm procps prometheus-cpp-dev
           prometheus chromium chromium-driver python3-selenium)
 missing=()
 for p in "${packages[@]}"; do

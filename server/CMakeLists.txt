@@ -41,9 +41,8 @@ add_library(hotbed_server_metrics STATIC ${server_metrics_sources})
 target_link_libraries(hotbed_server_metrics PUBLIC hotbed_server_events prometheus-cpp::core
                       gRPC::grpc++)
 
-# hotbed_server_dashboard: the HTTP listener (cpp-httplib; Debian builds it as a library with
-# no CMake package, so it is found by name), its page
-# and the vendored uPlot compiled in (dashboard/embed_web_assets.cmake), and /metrics.
+# hotbed_server_dashboard: the HTTP listener (an epoll loop of its own, dashboard/http_listener.h),
+# its page and the vendored uPlot compiled in (dashboard/embed_web_assets.cmake), and /metrics.
 file(GLOB_RECURSE dashboard_web_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/web/*)
 set(dashboard_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/dashboard/web_assets.cpp)
 add_custom_command(
@@ -54,9 +53,7 @@ add_custom_command(
   COMMENT "Embedding the dashboard's web files")
 file(GLOB server_dashboard_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dashboard/*.cpp)
 add_library(hotbed_server_dashboard STATIC ${server_dashboard_sources} ${dashboard_assets_cpp})
-find_library(CPP_HTTPLIB cpp-httplib REQUIRED)
-target_link_libraries(hotbed_server_dashboard PUBLIC hotbed_server_service hotbed_server_metrics
-                      ${CPP_HTTPLIB})
+target_link_libraries(hotbed_server_dashboard PUBLIC hotbed_server_service hotbed_server_metrics)
 
 # hotbed-server: the service, health checking, reflection and the executors.
 add_executable(hotbed-server ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)

@@ -8,6 +8,7 @@
 #include <grpcpp/health_check_service_interface.h>
 #include <pwd.h>
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -53,6 +54,8 @@ struct Flags {
   double heartbeat_s = 10.0;
   double shutdown_grace_s = 10.0;
   std::string http;  // the dashboard's HOST:PORT; empty: none
+  HttpLimits http_limits;
+  double http_request_timeout_s = 10.0;
   std::string executor = "local";
   SlurmOptions slurm;
   double slurm_poll_s = 2.0;
@@ -63,6 +66,16 @@ std::filesystem::path own_directory() {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::filesystem::path{} : exe.parent_path();
+}
+
+// Every open page holds a socket: take the hard limit on descriptors, not the soft one (often
+// 1024, fewer than the dashboard's streams and connections together).
+void raise_descriptor_limit() {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) == 0 && limit.rlim_cur < limit.rlim_max) {
+    limit.rlim_cur = limit.rlim_max;
+    setrlimit(RLIMIT_NOFILE, &limit);
+  }
 }
 
 // The name of the user this server runs as (whose Slurm jobs it follows).
@@ -181,7 +194,8 @@ int serve(const Flags& flags) {
   options.wall_estimate = [runs](const params::CaseParams& p, std::int64_t particles) {
     return runs->wall_estimate(p, particles);
   };
-  DashboardServer dashboard(store, hub, auth, metrics);
+  raise_descriptor_limit();
+  DashboardServer dashboard(store, hub, auth, metrics, flags.http_limits);
   SimulationService service(store, hub, &cancels, std::move(auth), std::move(options));
   metrics.count_watch_streams_with([&service] { return service.open_streams(); });
   builder.RegisterService(&service);
@@ -295,6 +309,23 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--http", flags.http,
                  "HOST:PORT of the dashboard and /metrics (e.g. 127.0.0.1:8080); off by default");
+  app.add_option("--http-max-streams", flags.http_limits.max_streams,
+                 "dashboard event streams open at once, all identities (beyond: 503)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--http-max-streams-per-identity", flags.http_limits.max_streams_per_identity,
+                 "dashboard event streams open at once per identity (beyond: 429)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--http-max-connections", flags.http_limits.max_other_connections,
+                 "dashboard connections that are not event streams (beyond: 503 at once)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--http-request-timeout", flags.http_request_timeout_s,
+                 "seconds a dashboard request may take to arrive whole, and a kept-alive "
+                 "connection may stay idle [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--executor", flags.executor,
                  "where jobs run: local (worker threads here) or slurm (sbatch to a cluster)")
       ->check(CLI::IsMember({"local", "slurm"}))
@@ -326,6 +357,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  flags.http_limits.request_timeout =
+      std::chrono::milliseconds(static_cast<std::int64_t>(flags.http_request_timeout_s * 1000.0));
   flags.slurm.poll_interval =
       std::chrono::milliseconds(static_cast<std::int64_t>(flags.slurm_poll_s * 1000.0));
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%fZ level=%l %v", spdlog::pattern_time_type::utc);

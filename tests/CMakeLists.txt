@@ -137,6 +137,10 @@ if(TARGET hotbed_python_stubs)
                      ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_cli_error_codes.py ${cli})
   hotbed_python_test(reliability.identity_isolation reliability 300
                      ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_identity_isolation.py ${server})
+  # The dashboard under 500 event streams, beyond its caps, with idle and dribbling
+  # connections, and wrong tokens backing off (about a minute).
+  hotbed_python_test(reliability.dashboard_under_load reliability 300
+                     ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_dashboard_under_load.py ${server})
   hotbed_python_test(reliability.malformed_cases reliability 600
                      ${CMAKE_CURRENT_SOURCE_DIR}/reliability/test_malformed_cases.py ${server} ${cli})
 endif()

@@ -3,20 +3,15 @@
 #include <google/protobuf/util/json_util.h>
 #include <spdlog/spdlog.h>
 
-#include <mutex>
-#include <set>
+#include <regex>
 
 #include "hotbed/core/json_quote.h"
 #include "hotbed/stats/defluidization.h"
-#include "server/dashboard/browser_sessions.h"
 #include "server/dashboard/job_event_stream.h"
 #include "server/dashboard/web_assets.h"
 #include "server/events/newest_frame.h"
 #include "server/metrics/server_metrics.h"
 #include "server/service/job_convert.h"
-
-// Last: it brings <resolv.h>, whose `_res` macro breaks Eigen's headers if they follow.
-#include <httplib.h>
 
 namespace hotbed::server {
 
@@ -28,9 +23,20 @@ constexpr const char* kContentSecurity =
     "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data:; "
     "frame-ancestors 'none'";
 
-void json_error(httplib::Response& response, int status, const std::string& message) {
+HttpResponse json_error(int status, const std::string& message, int retry_after_s = 0) {
+  HttpResponse response;
   response.status = status;
   response.set_content("{\"error\": " + json_quote(message) + "}", kJson);
+  if (retry_after_s > 0) response.set_header("Retry-After", std::to_string(retry_after_s));
+  return response;
+}
+
+HttpReply reply(HttpResponse response) { return HttpReply{std::move(response), nullptr, nullptr}; }
+
+HttpReply json_reply(std::string body) {
+  HttpResponse response;
+  response.set_content(std::move(body), kJson);
+  return reply(std::move(response));
 }
 
 std::string job_json(const JobRecord& record, const StreamHub& hub) {
@@ -45,9 +51,9 @@ std::string job_json(const JobRecord& record, const StreamHub& hub) {
   return "{\"job\": " + job + ", \"eta_s\": " + std::to_string(eta) + "}";
 }
 
-// The token in a login body: {"token": "…"} or token=… (a form).
-std::string login_token(const httplib::Request& request) {
-  if (request.has_param("token")) return request.get_param_value("token");
+// The token in a login body: {"token": "…"} or token=… (a form, or the query).
+std::string login_token(const HttpRequest& request) {
+  if (auto token = request.param("token")) return *token;
   const std::string& body = request.body;
   const auto key = body.find("\"token\"");
   if (key == std::string::npos) return {};
@@ -57,182 +63,224 @@ std::string login_token(const httplib::Request& request) {
   return body.substr(open + 1, close - open - 1);
 }
 
+// "Bearer <token>" → "<token>"; "" if the header is not a bearer token.
+std::string bearer_token(const std::string& authorization) {
+  constexpr std::string_view kBearer = "Bearer ";
+  if (!authorization.starts_with(kBearer)) return {};
+  return authorization.substr(kBearer.size());
+}
+
+bool matches(const std::regex& pattern, HttpRequest& request) {
+  std::smatch found;
+  if (!std::regex_match(request.path, found, pattern)) return false;
+  request.matches.assign(found.begin(), found.end());
+  return true;
+}
+
 }  // namespace
 
-// The event streams now open, so that stop() can end them.
-struct DashboardServer::OpenStreams {
-  std::mutex mutex;
-  std::set<JobEventStream*> open;
-  bool stopping = false;
-};
-
 DashboardServer::DashboardServer(JobStore& store, StreamHub& hub, Authenticator auth,
-                                 ServerMetrics& metrics)
+                                 ServerMetrics& metrics, HttpLimits limits)
     : store_(store),
       hub_(hub),
       auth_(std::move(auth)),
       metrics_(metrics),
-      sessions_(std::make_unique<BrowserSessions>()),
-      http_(std::make_unique<httplib::Server>()),
-      streams_(std::make_shared<OpenStreams>()) {
-  http_->new_task_queue = [] { return new httplib::ThreadPool(kThreads); };
-  routes();
+      quota_(limits.max_streams, limits.max_streams_per_identity) {
+  listener_ = std::make_unique<HttpListener>(
+      limits, [this](HttpRequest& request) { return handle(request); },
+      [this](std::string_view reason) {
+        metrics_.dashboard_refused(std::string(reason));
+        spdlog::warn("event=dashboard_refused reason={}", reason);
+      });
+  metrics_.count_dashboard_connections_with([listener = listener_.get()] {
+    const auto counts = listener->counts();
+    return counts.streams + counts.other;
+  });
 }
 
 DashboardServer::~DashboardServer() { stop(); }
 
-std::optional<Viewer> DashboardServer::viewer(const httplib::Request& request) {
-  if (!auth_.requires_tokens()) return Viewer{std::string(kLocalIdentity)};
-  if (request.has_header("Authorization")) {
-    if (auto who = auth_.identify(request.get_header_value("Authorization"))) return Viewer{*who};
-    return std::nullopt;
+std::variant<std::string, HttpResponse> DashboardServer::check_token(const HttpRequest& request,
+                                                                     const std::string& token,
+                                                                     bool login) {
+  const auto now = LoginBackoff::Clock::now();
+  if (const auto wait = backoff_.shut_out_for(request.peer, now); wait.count() > 0) {
+    const int retry = retry_after_seconds(wait);
+    metrics_.login_refused("backoff");
+    spdlog::warn("event=login_refused reason=backoff peer={} path={} retry_after_s={}",
+                 request.peer, request.path, retry);
+    return json_error(429, "too many wrong tokens from this address; retry later", retry);
   }
-  const std::string session =
-      cookie_value(request.get_header_value("Cookie"), BrowserSessions::kCookie);
-  if (session.empty()) return std::nullopt;
-  return sessions_->find(session);
+  if (auto who = auth_.identify("Bearer " + token); who && !token.empty()) {
+    backoff_.succeeded(request.peer);
+    return *who;
+  }
+  const auto shut = backoff_.failed(request.peer, now);
+  metrics_.login_refused("unknown_token");
+  spdlog::warn("event=login_refused reason=unknown_token peer={} path={} shut_out_s={}",
+               request.peer, request.path, shut.count() > 0 ? retry_after_seconds(shut) : 0);
+  return json_error(401, login ? "unknown token" : "log in with your token");
 }
 
-void DashboardServer::routes() {
-  httplib::Server& http = *http_;
-  http.set_post_routing_handler([](const httplib::Request&, httplib::Response& response) {
-    response.set_header("Content-Security-Policy", kContentSecurity);
-    response.set_header("X-Content-Type-Options", "nosniff");
-    response.set_header("Cache-Control", "no-store");
-  });
+std::variant<Viewer, HttpResponse> DashboardServer::viewer(const HttpRequest& request) {
+  if (!auth_.requires_tokens()) return Viewer{std::string(kLocalIdentity)};
+  if (request.has_header("authorization")) {
+    auto checked = check_token(request, bearer_token(request.header("authorization")), false);
+    if (auto* refusal = std::get_if<HttpResponse>(&checked)) return std::move(*refusal);
+    return Viewer{std::get<std::string>(checked)};
+  }
+  // Session ids are 256 random bits: guessing one needs no backoff to be hopeless.
+  const std::string session = cookie_value(request.header("cookie"), BrowserSessions::kCookie);
+  if (!session.empty())
+    if (auto who = sessions_.find(session)) return *who;
+  return json_error(401, "log in with your token");
+}
 
-  const auto page = [](const httplib::Request&, httplib::Response& response) {
-    const WebAsset* index = find_web_asset("/index.html");
-    response.set_content(reinterpret_cast<const char*>(index->data), index->size,
-                         "text/html; charset=utf-8");
-  };
-  http.Get("/", page);
-  http.Get("/favicon.ico",
-           [](const httplib::Request&, httplib::Response& response) { response.status = 204; });
-  http.Get(R"(/static/(.+))", [](const httplib::Request& request, httplib::Response& response) {
-    const std::string path = "/" + request.matches[1].str();
-    const WebAsset* asset = find_web_asset(path);
-    if (asset == nullptr || path == "/index.html") return json_error(response, 404, "no such file");
-    response.set_content(reinterpret_cast<const char*>(asset->data), asset->size,
-                         std::string(content_type_of(path)));
-  });
+HttpReply DashboardServer::handle(HttpRequest& request) {
+  HttpReply answer = route(request);
+  HttpResponse& response = answer.response;
+  response.set_header("Content-Security-Policy", kContentSecurity);
+  response.set_header("X-Content-Type-Options", "nosniff");
+  response.set_header("Cache-Control", "no-store");
+  return answer;
+}
 
-  http.Post("/api/login", [this](const httplib::Request& request, httplib::Response& response) {
-    const std::string token = login_token(request);
-    const auto who = auth_.identify("Bearer " + token);
-    if (token.empty() || !who) return json_error(response, 401, "unknown token");
-    const std::string session = sessions_->open(Viewer{*who});
-    response.set_header("Set-Cookie", std::string(BrowserSessions::kCookie) + "=" + session +
-                                          "; Path=/; HttpOnly; SameSite=Strict");
-    response.set_content("{\"identity\": " + json_quote(*who) + "}", kJson);
-  });
-  http.Post("/api/logout", [this](const httplib::Request& request, httplib::Response& response) {
-    sessions_->close(cookie_value(request.get_header_value("Cookie"), BrowserSessions::kCookie));
-    response.set_header("Set-Cookie", std::string(BrowserSessions::kCookie) +
-                                          "=; Path=/; HttpOnly; SameSite=Strict; Max-Age=0");
-    response.set_content("{}", kJson);
-  });
+HttpReply DashboardServer::route(HttpRequest& request) {
+  static const std::regex kStatic(R"(/static/(.+))");
+  static const std::regex kJob(R"(/api/jobs/(j-[0-9a-f]{16}))");
+  static const std::regex kEvents(R"(/api/jobs/(j-[0-9a-f]{16})/events)");
 
-  // A handler of the API's data: 401 unless the caller is known, then `handler(who, …)`.
-  const auto for_viewer = [this](auto handler) {
-    return [this, handler](const httplib::Request& request, httplib::Response& response) {
-      const auto who = viewer(request);
-      if (!who) return json_error(response, 401, "log in with your token");
-      handler(*who, request, response);
-    };
-  };
-
-  http.Get("/api/me", for_viewer([this](const Viewer& who, const httplib::Request&,
-                                        httplib::Response& response) {
-             response.set_content(
-                 "{\"identity\": " + json_quote(who.identity) +
-                     ", \"alarm_threshold\": " + std::to_string(stats::kAlarmThreshold) +
-                     ", \"tokens\": " + (auth_.requires_tokens() ? "true" : "false") +
-                     ", \"version\": " + json_quote(HOTBED_VERSION) + "}",
-                 kJson);
-           }));
-
-  http.Get("/api/jobs", for_viewer([this](const Viewer& who, const httplib::Request&,
-                                          httplib::Response& response) {
-             std::vector<JobRecord> jobs;
-             std::string page_token;
-             do {
-               auto page = store_.list(who.identity, {}, JobStore::kMaxPageSize, page_token);
-               if (!page) return json_error(response, 500, page.error().to_string());
-               jobs.insert(jobs.end(), page->jobs.begin(), page->jobs.end());
-               page_token = page->next_page_token;
-             } while (!page_token.empty());
-             std::string body = "{\"jobs\": [";
-             for (auto it = jobs.rbegin(); it != jobs.rend(); ++it)
-               body += (it == jobs.rbegin() ? "" : ", ") + job_json(*it, hub_);
-             response.set_content(body + "]}", kJson);
-           }));
-
-  http.Get(R"(/api/jobs/(j-[0-9a-f]{16}))",
-           for_viewer([this](const Viewer& who, const httplib::Request& request,
-                             httplib::Response& response) {
-             auto job = store_.get(who.identity, request.matches[1].str());
-             if (!job) return json_error(response, 404, "no such job");
-             response.set_content(job_json(*job, hub_), kJson);
-           }));
-
-  http.Get(R"(/api/jobs/(j-[0-9a-f]{16})/events)",
-           for_viewer([this](const Viewer& who, const httplib::Request& request,
-                             httplib::Response& response) {
-             serve_events(who, request.matches[1].str(), request, response);
-           }));
-
-  http.Get("/metrics", [this](const httplib::Request& request, httplib::Response& response) {
-    std::optional<std::string> owner;
-    if (auth_.requires_tokens()) {
-      const auto who = viewer(request);
-      if (!who) return json_error(response, 401, "a bearer token is required");
-      owner = who->identity;
+  if (request.method == "POST") {
+    if (request.path == "/api/login") return login(request);
+    if (request.path == "/api/logout") {
+      sessions_.close(cookie_value(request.header("cookie"), BrowserSessions::kCookie));
+      HttpReply out = json_reply("{}");
+      out.response.set_header("Set-Cookie", std::string(BrowserSessions::kCookie) +
+                                                "=; Path=/; HttpOnly; SameSite=Strict; Max-Age=0");
+      return out;
     }
-    response.set_content(metrics_.scrape(owner), "text/plain; version=0.0.4; charset=utf-8");
-  });
+    return reply(json_error(404, "no such page"));
+  }
+  if (request.method != "GET") return reply(json_error(405, "GET or POST only"));
+
+  if (request.path == "/") {
+    const WebAsset* index = find_web_asset("/index.html");
+    HttpResponse page;
+    page.set_content(std::string(reinterpret_cast<const char*>(index->data), index->size),
+                     "text/html; charset=utf-8");
+    return reply(std::move(page));
+  }
+  if (request.path == "/favicon.ico") {
+    HttpResponse none;
+    none.status = 204;
+    return reply(std::move(none));
+  }
+  if (matches(kStatic, request)) {
+    const std::string path = "/" + request.matches[1];
+    const WebAsset* asset = find_web_asset(path);
+    if (asset == nullptr || path == "/index.html") return reply(json_error(404, "no such file"));
+    HttpResponse file;
+    file.set_content(std::string(reinterpret_cast<const char*>(asset->data), asset->size),
+                     std::string(content_type_of(path)));
+    return reply(std::move(file));
+  }
+  if (request.path == "/metrics") return metrics(request);
+  if (!request.path.starts_with("/api/")) return reply(json_error(404, "no such page"));
+
+  auto who = viewer(request);
+  if (auto* refusal = std::get_if<HttpResponse>(&who)) return reply(std::move(*refusal));
+  const Viewer& viewer = std::get<Viewer>(who);
+  if (request.path == "/api/me")
+    return json_reply("{\"identity\": " + json_quote(viewer.identity) +
+                      ", \"alarm_threshold\": " + std::to_string(stats::kAlarmThreshold) +
+                      ", \"tokens\": " + (auth_.requires_tokens() ? "true" : "false") +
+                      ", \"version\": " + json_quote(HOTBED_VERSION) + "}");
+  if (request.path == "/api/jobs") return jobs(viewer);
+  if (matches(kJob, request)) {
+    auto job = store_.get(viewer.identity, request.matches[1]);
+    if (!job) return reply(json_error(404, "no such job"));
+    return json_reply(job_json(*job, hub_));
+  }
+  if (matches(kEvents, request)) return events(viewer, request.matches[1], request);
+  return reply(json_error(404, "no such page"));
 }
 
-void DashboardServer::serve_events(const Viewer& who, const std::string& job_id,
-                                   const httplib::Request& request, httplib::Response& response) {
-  if (!store_.get(who.identity, job_id)) return json_error(response, 404, "no such job");
+HttpReply DashboardServer::login(const HttpRequest& request) {
+  auto checked = check_token(request, login_token(request), true);
+  if (auto* refusal = std::get_if<HttpResponse>(&checked)) return reply(std::move(*refusal));
+  const std::string& who = std::get<std::string>(checked);
+  const std::string session = sessions_.open(Viewer{who});
+  HttpReply out = json_reply("{\"identity\": " + json_quote(who) + "}");
+  out.response.set_header("Set-Cookie", std::string(BrowserSessions::kCookie) + "=" + session +
+                                            "; Path=/; HttpOnly; SameSite=Strict");
+  return out;
+}
+
+HttpReply DashboardServer::jobs(const Viewer& who) {
+  std::vector<JobRecord> jobs;
+  std::string page_token;
+  do {
+    auto page = store_.list(who.identity, {}, JobStore::kMaxPageSize, page_token);
+    if (!page) return reply(json_error(500, page.error().to_string()));
+    jobs.insert(jobs.end(), page->jobs.begin(), page->jobs.end());
+    page_token = page->next_page_token;
+  } while (!page_token.empty());
+  std::string body = "{\"jobs\": [";
+  for (auto it = jobs.rbegin(); it != jobs.rend(); ++it)
+    body += (it == jobs.rbegin() ? "" : ", ") + job_json(*it, hub_);
+  return json_reply(body + "]}");
+}
+
+HttpReply DashboardServer::metrics(const HttpRequest& request) {
+  std::optional<std::string> owner;
+  if (auth_.requires_tokens()) {
+    auto who = viewer(request);
+    if (auto* refusal = std::get_if<HttpResponse>(&who)) return reply(std::move(*refusal));
+    owner = std::get<Viewer>(who).identity;
+  }
+  HttpResponse text;
+  text.set_content(metrics_.scrape(owner), "text/plain; version=0.0.4; charset=utf-8");
+  return reply(std::move(text));
+}
+
+HttpReply DashboardServer::events(const Viewer& who, const std::string& job_id,
+                                  const HttpRequest& request) {
+  if (!store_.get(who.identity, job_id)) return reply(json_error(404, "no such job"));
   // A reconnecting EventSource names the last event it has; ?from= starts anywhere.
   std::int64_t from = 1;
   try {
-    if (request.has_header("Last-Event-ID"))
-      from = std::stoll(request.get_header_value("Last-Event-ID")) + 1;
-    else if (request.has_param("from"))
-      from = std::stoll(request.get_param_value("from"));
+    if (request.has_header("last-event-id"))
+      from = std::stoll(request.header("last-event-id")) + 1;
+    else if (auto given = request.param("from"))
+      from = std::stoll(*given);
   } catch (const std::exception&) {
-    return json_error(response, 400, "from: not a number");
+    return reply(json_error(400, "from: not a number"));
   }
-  auto stream = std::make_shared<JobEventStream>(store_, hub_, job_id, from);
-  {
-    std::lock_guard lock(streams_->mutex);
-    if (streams_->stopping) return json_error(response, 503, "the server is stopping");
-    streams_->open.insert(stream.get());
+  const int retry = listener_->limits().retry_after_s;
+  switch (quota_.acquire(who.identity)) {
+    case StreamQuota::Admission::kServerFull:
+      metrics_.dashboard_refused("streams_full");
+      spdlog::warn("event=dashboard_refused reason=streams_full identity={}", who.identity);
+      return reply(json_error(503, "the dashboard holds as many event streams as it may", retry));
+    case StreamQuota::Admission::kIdentityFull:
+      metrics_.dashboard_refused("identity_streams_full");
+      spdlog::warn("event=dashboard_refused reason=identity_streams_full identity={}",
+                   who.identity);
+      return reply(
+          json_error(429, "this identity has as many event streams open as it may", retry));
+    case StreamQuota::Admission::kAdmitted:
+      break;
   }
   metrics_.dashboard_stream(+1);
-  response.set_header("X-Accel-Buffering", "no");
-  auto streams = streams_;
-  ServerMetrics* metrics = &metrics_;
-  response.set_chunked_content_provider(
-      "text/event-stream",
-      [stream](std::size_t, httplib::DataSink& sink) {
-        auto chunk = stream->next();
-        if (!chunk) {
-          sink.done();
-          return true;
-        }
-        return sink.write(chunk->data(), chunk->size());
-      },
-      [stream, streams, metrics](bool) {
-        {
-          std::lock_guard lock(streams->mutex);
-          streams->open.erase(stream.get());
-        }
-        metrics->dashboard_stream(-1);
-      });
+  HttpReply out;
+  out.response.content_type = "text/event-stream";
+  out.response.set_header("X-Accel-Buffering", "no");
+  out.stream = std::make_shared<JobEventStream>(store_, hub_, job_id, from);
+  out.on_close = [this, identity = who.identity] {
+    quota_.release(identity);
+    metrics_.dashboard_stream(-1);
+  };
+  return out;
 }
 
 Result<int> DashboardServer::start(const std::string& listen) {
@@ -248,24 +296,10 @@ Result<int> DashboardServer::start(const std::string& listen) {
   } catch (const std::exception&) {
     return Error{"--http: no port in \"" + listen + "\""};
   }
-  if (port == 0) {
-    port = http_->bind_to_any_port(host);
-    if (port <= 0) return Error{"--http: cannot bind " + listen};
-  } else if (!http_->bind_to_port(host, port)) {
-    return Error{"--http: cannot bind " + listen};
-  }
-  thread_ = std::thread([this] { http_->listen_after_bind(); });
-  return port;
+  if (port < 0 || port > 65535) return Error{"--http: port out of range in \"" + listen + "\""};
+  return listener_->start(host, port);
 }
 
-void DashboardServer::stop() {
-  {
-    std::lock_guard lock(streams_->mutex);
-    streams_->stopping = true;
-    for (JobEventStream* s : streams_->open) s->cancel();
-  }
-  http_->stop();
-  if (thread_.joinable()) thread_.join();
-}
+void DashboardServer::stop() { listener_->stop(); }
 
 }  // namespace hotbed::server

@@ -1,7 +1,10 @@
 #pragma once
 // The dashboard of hotbed-server (--http HOST:PORT, loopback by default): a page that follows
 // the jobs live in a browser, its JSON and event-stream API, and /metrics for Prometheus,
-// served by cpp-httplib on threads of its own. Who may see what is decided as for the gRPC
+// served by an event-driven listener of its own (http_listener.h) within the HttpLimits: open
+// pages hold sockets, not threads, so they never stall /metrics or the API; event streams are
+// capped in all and per identity (stream_quota.h), and wrong tokens back off per client
+// address (login_backoff.h). Who may see what is decided as for the gRPC
 // API (auth.h): a bearer token in an Authorization header, or a browser session made from one
 // (browser_sessions.h), names an identity, and only that identity's jobs are ever shown;
 // another identity's job reads as absent (404). On loopback without a tokens file every
@@ -19,57 +22,57 @@
 
 #include <memory>
 #include <string>
-#include <thread>
+#include <variant>
 
 #include "hotbed/core/error.h"
+#include "server/dashboard/browser_sessions.h"
+#include "server/dashboard/http_listener.h"
+#include "server/dashboard/login_backoff.h"
+#include "server/dashboard/stream_quota.h"
 #include "server/service/auth.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
 
-namespace httplib {
-class Server;
-class Request;
-class Response;
-}  // namespace httplib
-
 namespace hotbed::server {
 
 class ServerMetrics;
-class BrowserSessions;
-struct Viewer;
 
 class DashboardServer {
  public:
-  /// Threads that serve requests; each open event stream holds one.
-  static constexpr int kThreads = 64;
-
-  DashboardServer(JobStore& store, StreamHub& hub, Authenticator auth, ServerMetrics& metrics);
+  DashboardServer(JobStore& store, StreamHub& hub, Authenticator auth, ServerMetrics& metrics,
+                  HttpLimits limits = {});
   ~DashboardServer();
   DashboardServer(const DashboardServer&) = delete;
   DashboardServer& operator=(const DashboardServer&) = delete;
 
-  /// Binds `listen` (HOST:PORT; port 0: any free one) and serves on a thread of its own;
+  /// Binds `listen` (HOST:PORT; port 0: any free one) and serves on threads of its own;
   /// returns the port, or why it could not bind.
   Result<int> start(const std::string& listen);
   /// Ends the open event streams and stops serving.
   void stop();
 
  private:
-  void routes();
-  /// Who is asking; nullopt when tokens are required and none (or a wrong one) came.
-  std::optional<Viewer> viewer(const httplib::Request& request);
-  void serve_events(const Viewer& who, const std::string& job_id, const httplib::Request& request,
-                    httplib::Response& response);
+  HttpReply handle(HttpRequest& request);
+  HttpReply route(HttpRequest& request);
+  /// Who is asking, or the refusal to send: 401 for no (or a wrong) token, 429 while the
+  /// client's address is shut out by the login backoff.
+  std::variant<Viewer, HttpResponse> viewer(const HttpRequest& request);
+  /// A token presented by `request.peer`: its identity, or the refusal (counted and logged).
+  std::variant<std::string, HttpResponse> check_token(const HttpRequest& request,
+                                                      const std::string& token, bool login);
+  HttpReply login(const HttpRequest& request);
+  HttpReply jobs(const Viewer& who);
+  HttpReply events(const Viewer& who, const std::string& job_id, const HttpRequest& request);
+  HttpReply metrics(const HttpRequest& request);
 
   JobStore& store_;
   StreamHub& hub_;
   Authenticator auth_;
   ServerMetrics& metrics_;
-  std::unique_ptr<BrowserSessions> sessions_;
-  std::unique_ptr<httplib::Server> http_;
-  std::thread thread_;
-  struct OpenStreams;
-  std::shared_ptr<OpenStreams> streams_;
+  BrowserSessions sessions_;
+  LoginBackoff backoff_;
+  StreamQuota quota_;
+  std::unique_ptr<HttpListener> listener_;
 };
 
 }  // namespace hotbed::server

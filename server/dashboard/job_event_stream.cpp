@@ -28,7 +28,8 @@ JobEventStream::JobEventStream(JobStore& store, StreamHub& hub, std::string job_
     : store_(store),
       hub_(hub),
       job_id_(std::move(job_id)),
-      next_seq_(std::max<std::int64_t>(1, from_seq)) {
+      next_seq_(std::max<std::int64_t>(1, from_seq)),
+      last_sent_(std::chrono::steady_clock::now()) {
   hub_token_ = hub_.subscribe(job_id_, listener());
 }
 
@@ -36,20 +37,14 @@ JobEventStream::~JobEventStream() { hub_.unsubscribe(job_id_, hub_token_); }
 
 StreamHub::Listener JobEventStream::listener() {
   return [this](std::int64_t, bool) {
-    {
-      std::lock_guard lock(mutex_);
-      ++wakeups_;
-    }
-    changed_.notify_all();
+    std::lock_guard lock(news_mutex_);
+    if (news_) news_();
   };
 }
 
-void JobEventStream::cancel() {
-  {
-    std::lock_guard lock(mutex_);
-    cancelled_ = true;
-  }
-  changed_.notify_all();
+void JobEventStream::on_news(std::function<void()> news) {
+  std::lock_guard lock(news_mutex_);
+  news_ = std::move(news);
 }
 
 std::optional<std::string> JobEventStream::read_events() {
@@ -62,6 +57,7 @@ std::optional<std::string> JobEventStream::read_events() {
     if (!stored) return std::nullopt;  // the job is gone
     events = std::move(*stored);
   }
+  batch_full_ = events.size() >= static_cast<std::size_t>(kBatch);
   std::string chunk;
   for (const JobEvent& e : events) {
     next_seq_ = e.seq + 1;
@@ -78,43 +74,38 @@ std::optional<std::string> JobEventStream::read_events() {
   return chunk;
 }
 
-std::optional<std::string> JobEventStream::next() {
-  for (;;) {
-    if (ended_) return std::nullopt;
-    std::uint64_t seen = 0;
-    {
-      std::lock_guard lock(mutex_);
-      if (cancelled_) return std::nullopt;
-      seen = wakeups_;
-    }
-    auto chunk = read_events();
-    if (!chunk) return std::nullopt;
-    if (!chunk->empty()) return chunk;
-
-    // Nothing new. The store marks a job terminal just before it stores (then publishes) the
-    // terminal state change, and the hub closes the job's stream after that: until then, or
-    // for kTerminalEventGrace for a job that ended before this server started, more may come.
-    auto job = store_.find(job_id_);
-    if (!job) return std::nullopt;  // deleted
-    std::chrono::steady_clock::duration wait = kHeartbeat;
-    if (is_terminal(job->state)) {
-      const auto now = std::chrono::steady_clock::now();
-      if (!terminal_seen_) terminal_seen_ = now;
-      const auto waited = now - *terminal_seen_;
-      if (hub_.closed(job_id_) || waited >= kTerminalEventGrace) {
-        chunk = read_events();  // what was stored before the close
-        if (!chunk) return std::nullopt;
-        if (ended_) return chunk;
-        ended_ = true;
-        return *chunk + "event: end\ndata: {}\n\n";
-      }
-      wait = kTerminalEventGrace - waited;
-    }
-    std::unique_lock lock(mutex_);
-    changed_.wait_for(lock, wait, [&] { return cancelled_ || wakeups_ != seen; });
-    if (cancelled_) return std::nullopt;
-    if (!is_terminal(job->state) && wakeups_ == seen) return std::string(": heartbeat\n\n");
+StreamSource::Poll JobEventStream::poll() {
+  const auto now = std::chrono::steady_clock::now();
+  const Poll over{std::nullopt, now};
+  if (ended_) return over;
+  auto chunk = read_events();
+  if (!chunk) return over;
+  if (!chunk->empty()) {
+    last_sent_ = now;
+    return {std::move(chunk), ended_ || batch_full_ ? now : now + kHeartbeat};
   }
+
+  // Nothing new. The store marks a job terminal just before it stores (then publishes) the
+  // terminal state change, and the hub closes the job's stream after that: until then, or
+  // for kTerminalEventGrace for a job that ended before this server started, more may come.
+  const auto job = store_.find(job_id_);
+  if (!job) return over;  // deleted
+  if (is_terminal(job->state)) {
+    if (!terminal_seen_) terminal_seen_ = now;
+    if (hub_.closed(job_id_) || now - *terminal_seen_ >= kTerminalEventGrace) {
+      chunk = read_events();  // what was stored before the close
+      if (!chunk) return over;
+      if (!ended_) *chunk += "event: end\ndata: {}\n\n";
+      ended_ = true;
+      return {std::move(chunk), now};
+    }
+    return {std::string(), *terminal_seen_ + kTerminalEventGrace};
+  }
+  if (now - last_sent_ >= kHeartbeat) {
+    last_sent_ = now;
+    return {std::string(": heartbeat\n\n"), now + kHeartbeat};
+  }
+  return {std::string(), last_sent_ + kHeartbeat};
 }
 
 }  // namespace hotbed::server

@@ -6,39 +6,39 @@
 // kHeartbeat while nothing happens keeps proxies from closing the connection. A browser that
 // loses the connection reconnects with Last-Event-ID and resumes after that seq, so its view
 // has no gap and no duplicate. Events come from the StreamHub's recent ones while the job
-// runs, from the store otherwise.
+// runs, from the store otherwise. The dashboard's listener (http_listener.h) polls it when the
+// hub has news for the job, or when its poll_again_at comes; a poll never waits.
 
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
 
 #include "hotbed/v1/service.pb.h"
+#include "server/dashboard/http_listener.h"
 #include "server/events/job_transition.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
 
 namespace hotbed::server {
 
-class JobEventStream {
+class JobEventStream : public StreamSource {
  public:
   static constexpr auto kHeartbeat = std::chrono::seconds(10);
   /// Events per chunk.
   static constexpr int kBatch = 128;
 
   JobEventStream(JobStore& store, StreamHub& hub, std::string job_id, std::int64_t from_seq);
-  ~JobEventStream();
+  ~JobEventStream() override;
   JobEventStream(const JobEventStream&) = delete;
   JobEventStream& operator=(const JobEventStream&) = delete;
 
-  /// The next chunk to send, waiting up to kHeartbeat for one: events, or a heartbeat comment;
-  /// nullopt once the end was sent (or the job is gone).
-  std::optional<std::string> next();
-
-  /// Ends a waiting next() at once (server shutdown): it returns nullopt.
-  void cancel();
+  /// The next chunk: events, a heartbeat comment once kHeartbeat has passed without one, or
+  /// ""; nullopt once the end was sent (or the job is gone).
+  Poll poll() override;
+  void on_news(std::function<void()> news) override;
 
  private:
   StreamHub::Listener listener();
@@ -51,12 +51,12 @@ class JobEventStream {
   std::int64_t next_seq_;
   std::int64_t hub_token_ = 0;
   bool ended_ = false;
+  bool batch_full_ = false;  ///< the last read_events() stopped at kBatch: more are waiting
+  std::chrono::steady_clock::time_point last_sent_;
   std::optional<std::chrono::steady_clock::time_point> terminal_seen_;
 
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::uint64_t wakeups_ = 0;
-  bool cancelled_ = false;
+  std::mutex news_mutex_;
+  std::function<void()> news_;
 };
 
 /// One SSE message: "id: …\nevent: …\ndata: …\n\n" (data on one line).

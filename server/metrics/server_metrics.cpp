@@ -47,9 +47,25 @@ ServerMetrics::ServerMetrics(JobStore& store, StreamHub& hub)
                        .Name("hotbed_rpc_duration_seconds")
                        .Help("duration of gRPC calls (of streams: while open) [s]")
                        .Register(*registry_);
+  dashboard_refused_ = &prometheus::BuildCounter()
+                            .Name("hotbed_dashboard_refused_total")
+                            .Help("dashboard connections its limits refused or closed, by reason")
+                            .Register(*registry_);
+  login_refused_ = &prometheus::BuildCounter()
+                        .Name("hotbed_dashboard_login_refused_total")
+                        .Help("dashboard tokens refused: unknown_token, or backoff (shut out)")
+                        .Register(*registry_);
 }
 
 ServerMetrics::~ServerMetrics() = default;
+
+void ServerMetrics::dashboard_refused(const std::string& reason) {
+  dashboard_refused_->Add({{"reason", reason}}).Increment();
+}
+
+void ServerMetrics::login_refused(const std::string& reason) {
+  login_refused_->Add({{"reason", reason}}).Increment();
+}
 
 void ServerMetrics::rpc_finished(const std::string& method, const std::string& code,
                                  double seconds) {
@@ -108,6 +124,10 @@ std::string ServerMetrics::scrape(const std::optional<std::string>& owner) {
       gauge_family("hotbed_dashboard_streams", "open dashboard event streams (browser pages)");
   add_gauge(dashboard, {}, dashboard_streams_.load());
   families.push_back(std::move(dashboard));
+  MetricFamily connections =
+      gauge_family("hotbed_dashboard_connections", "open dashboard connections, streams included");
+  add_gauge(connections, {}, dashboard_connections_ ? dashboard_connections_() : 0);
+  families.push_back(std::move(connections));
   return prometheus::TextSerializer().Serialize(families);
 }
 

@@ -13,6 +13,11 @@
 //   hotbed_rpc_duration_seconds{method}                  histogram their duration [s]
 //   hotbed_watch_streams                                 gauge   open WatchJob/FetchArtifact
 //   hotbed_dashboard_streams                             gauge   open dashboard event streams
+//   hotbed_dashboard_connections                         gauge   open dashboard connections
+//   hotbed_dashboard_refused_total{reason}               counter connections the limits refused
+//                                                                or closed (http_limits.h)
+//   hotbed_dashboard_login_refused_total{reason}         counter wrong tokens (unknown_token)
+//                                                                and attempts shut out (backoff)
 //
 // The per-job series are read at scrape time, from the store (progress) and the StreamHub's
 // newest frame of each job; they cover the jobs of one identity when the scrape is made with
@@ -50,6 +55,15 @@ class ServerMetrics {
   void count_watch_streams_with(std::function<int()> count) { watch_streams_ = std::move(count); }
   /// A dashboard event stream opened (+1) or closed (−1).
   void dashboard_stream(int change) { dashboard_streams_ += change; }
+  /// Where the dashboard's open connections are counted (DashboardServer).
+  void count_dashboard_connections_with(std::function<int()> count) {
+    dashboard_connections_ = std::move(count);
+  }
+  /// The dashboard's limits refused or closed a connection: streams_full,
+  /// identity_streams_full, connections_full, request_timeout, slow_reader.
+  void dashboard_refused(const std::string& reason);
+  /// A dashboard login or bearer token was refused: unknown_token, backoff.
+  void login_refused(const std::string& reason);
 
   /// Everything, in the Prometheus text format; per-job series of `owner`'s jobs (nullopt:
   /// every job).
@@ -61,7 +75,10 @@ class ServerMetrics {
   std::shared_ptr<prometheus::Registry> registry_;
   prometheus::Family<prometheus::Counter>* rpc_requests_;
   prometheus::Family<prometheus::Histogram>* rpc_duration_;
+  prometheus::Family<prometheus::Counter>* dashboard_refused_;
+  prometheus::Family<prometheus::Counter>* login_refused_;
   std::function<int()> watch_streams_;
+  std::function<int()> dashboard_connections_;
   std::atomic<int> dashboard_streams_{0};
 };
 

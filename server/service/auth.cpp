@@ -1,6 +1,9 @@
 #include "server/service/auth.h"
 
+#include <set>
+
 #include "hotbed/core/file_text.h"
+#include "hotbed/core/sha256.h"
 
 namespace hotbed::server {
 namespace {
@@ -12,7 +15,20 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+std::string digest_of(std::string_view token) {
+  Sha256 sha;
+  sha.update(token);
+  return sha.hex();
+}
+
 }  // namespace
+
+bool constant_time_equal(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  unsigned char differ = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) differ |= static_cast<unsigned char>(a[i] ^ b[i]);
+  return differ == 0;
+}
 
 Authenticator Authenticator::local() { return Authenticator{}; }
 
@@ -26,6 +42,7 @@ Result<Authenticator> Authenticator::from_text(std::string_view text, const std:
   Authenticator auth;
   auth.requires_tokens_ = true;
   std::vector<FieldError> errors;
+  std::set<std::string> digests;
   int line_number = 0;
   while (!text.empty()) {
     const std::size_t end = text.find('\n');
@@ -56,13 +73,15 @@ Result<Authenticator> Authenticator::from_text(std::string_view text, const std:
       }
       read_only = true;
     }
-    if (!auth.identities_.emplace(std::string(token), Holder{std::string(identity), read_only})
-             .second) {
+    std::string digest = digest_of(token);
+    if (!digests.insert(digest).second) {
       errors.push_back({field, "repeats a token of an earlier line"});
+      continue;
     }
+    auth.holders_.push_back(Holder{std::move(digest), std::string(identity), read_only});
   }
   if (!errors.empty()) return Error{"malformed tokens file " + source, std::move(errors)};
-  if (auth.identities_.empty()) return Error{"the tokens file " + source + " holds no token"};
+  if (auth.holders_.empty()) return Error{"the tokens file " + source + " holds no token"};
   return auth;
 }
 
@@ -74,9 +93,12 @@ const Authenticator::Holder* Authenticator::find(
   if (value.size() <= kBearer.size() || value.substr(0, kBearer.size()) != kBearer) {
     return nullptr;
   }
-  value = trim(value.substr(kBearer.size()));
-  const auto it = identities_.find(value);
-  return it == identities_.end() ? nullptr : &it->second;
+  const std::string digest = digest_of(trim(value.substr(kBearer.size())));
+  // Every holder is compared, the match or not, so the time does not tell which one matched.
+  const Holder* match = nullptr;
+  for (const Holder& holder : holders_)
+    if (constant_time_equal(holder.token_digest, digest)) match = &holder;
+  return match;
 }
 
 std::optional<std::string> Authenticator::identify(

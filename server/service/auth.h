@@ -4,13 +4,15 @@
 // token as the `authorization: Bearer <token>` metadata entry. A read-only token (for a
 // dashboard) reads its identity's jobs but may not submit, cancel or delete them. A loopback
 // server without a tokens file treats every caller as the one local identity, with every
-// right.
+// right. Tokens are kept as their SHA-256 digests and a presented token is compared with every
+// one of them, in time that does not depend on how much of it matches (no early exit), so
+// neither the memory nor the timing of a lookup gives a token away.
 
 #include <filesystem>
-#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hotbed/core/error.h"
 
@@ -43,18 +45,22 @@ class Authenticator {
   bool may_write(std::optional<std::string_view> authorization) const;
 
   /// How many tokens are known.
-  std::size_t token_count() const { return identities_.size(); }
+  std::size_t token_count() const { return holders_.size(); }
 
  private:
   struct Holder {
+    std::string token_digest;  ///< SHA-256 of the token, hex
     std::string identity;
     bool read_only = false;
   };
   const Holder* find(std::optional<std::string_view> authorization) const;
 
   bool requires_tokens_ = false;
-  std::map<std::string, Holder, std::less<>> identities_;  ///< token → who holds it
+  std::vector<Holder> holders_;
 };
+
+/// Whether two strings are equal, in time that depends on their lengths only.
+bool constant_time_equal(std::string_view a, std::string_view b);
 
 /// Whether a `HOST:PORT` listen address binds only the loopback interface: 127.0.0.0/8,
 /// localhost, [::1] (also with unix: schemes). "0.0.0.0", "[::]" and any other host are not.

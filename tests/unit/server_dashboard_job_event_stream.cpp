@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -56,10 +57,31 @@ class JobEventStreamTest : public ::testing::Test {
     hub_.publish(id_, *seq);
   }
 
+  /// The next chunk with something in it, as the listener would send it: polled at once, then
+  /// on the source's news or at its poll_again_at; nullopt at the end.
+  std::optional<std::string> next(JobEventStream& stream) {
+    stream.on_news([this] {
+      std::lock_guard lock(mutex_);
+      news_ = true;
+      changed_.notify_all();
+    });
+    for (;;) {
+      {
+        std::lock_guard lock(mutex_);
+        news_ = false;
+      }
+      auto polled = stream.poll();
+      if (!polled.data) return std::nullopt;
+      if (!polled.data->empty()) return polled.data;
+      std::unique_lock lock(mutex_);
+      changed_.wait_until(lock, polled.poll_again_at, [this] { return news_; });
+    }
+  }
+
   /// Every chunk until the stream ends.
   std::string drain(JobEventStream& stream) {
     std::string all;
-    while (auto chunk = stream.next()) all += *chunk;
+    while (auto chunk = next(stream)) all += *chunk;
     return all;
   }
 
@@ -67,12 +89,15 @@ class JobEventStreamTest : public ::testing::Test {
   std::unique_ptr<JobStore> store_;
   StreamHub hub_;
   std::string id_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool news_ = false;
 };
 
 TEST_F(JobEventStreamTest, TheLastStateChangeStoredAfterTheTransitionIsStillSent) {
   log("line 1");
   JobEventStream stream(*store_, hub_, id_, 1);
-  auto first = stream.next();
+  auto first = next(stream);
   ASSERT_TRUE(first);
   EXPECT_EQ(count(*first, "event: log"), 1);
 
@@ -116,7 +141,7 @@ TEST_F(JobEventStreamTest, ADeletedJobEndsTheStreamAtOnce) {
   ASSERT_TRUE(store_->transition(id_, JobState::kRunning, JobState::kFailed, "x").ok());
   ASSERT_TRUE(store_->remove("alice", id_).ok());
   const auto start = steady_clock::now();
-  EXPECT_FALSE(stream.next());
+  EXPECT_FALSE(next(stream));
   EXPECT_LT(steady_clock::now() - start, kTerminalEventGrace);
 }
 
