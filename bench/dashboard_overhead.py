@@ -1,13 +1,14 @@
 #!/usr/bin/python3
 """What open dashboard pages cost the engine (docs/operations.md, "The dashboard"): one job of
 the demo bed through hotbed-server --threads 1 --http, in alternating rounds with no page
-open, with ten event streams read by Python (the server's share: each frame turned into JSON
-and written ten times), and with ten pages in headless Chromium (the whole cost on this
-machine, the browsers' drawing included). Reports the job's throughput (particle-steps/s, as
-the engine measured it) in each, medians over the rounds, and the ratios to no page.
+open, with 100 event streams of it read by Python (the server's share: each frame turned into
+JSON and written a hundred times), and with ten pages in headless Chromium (the whole cost on
+this machine, the browsers' drawing included; --pages 0 leaves them out). Reports the job's
+throughput (particle-steps/s, as the engine measured it) in each, medians over the rounds, and
+the ratios to no page.
 
 usage: PYTHONPATH=client/python:build/python bench/dashboard_overhead.py [--build build]
-           [--rounds 3] [--duration 0.3] [--pages 10]
+           [--rounds 3] [--duration 0.3] [--streams 100] [--pages 10]
 """
 import argparse
 import os
@@ -46,12 +47,12 @@ def browsers(n):
     return driver
 
 
-def one_job(server, http, mode, pages, duration, driver):
+def one_job(server, http, mode, count, duration, driver):
     job = server.client.submit(CASE, overrides={"numerics.duration_s": duration}).id
     stop = threading.Event()
     readers = []
     if mode == "streams":
-        for _ in range(pages):
+        for _ in range(count):
             t = threading.Thread(target=read_stream, args=(f"{http}/api/jobs/{job}/events", stop),
                                  daemon=True)
             t.start()
@@ -72,6 +73,7 @@ def main():
     parser.add_argument("--build", default="build")
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--duration", type=float, default=0.3)
+    parser.add_argument("--streams", type=int, default=100)
     parser.add_argument("--pages", type=int, default=10)
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
@@ -79,21 +81,25 @@ def main():
         server = ServerProcess(os.path.join(args.build, "server", "hotbed-server"),
                                os.path.join(tmp, "data"), "--threads", "1",
                                "--http", http.removeprefix("http://"))
-        driver = browsers(args.pages)
-        results = {"no page": [], f"{args.pages} event streams": [], f"{args.pages} browser pages": []}
+        driver = browsers(args.pages) if args.pages > 0 else None
+        modes = {"no page": ("none", 0), f"{args.streams} event streams": ("streams", args.streams)}
+        if driver:
+            modes[f"{args.pages} browser pages"] = ("browsers", args.pages)
+        results = {name: [] for name in modes}
         try:
             for r in range(args.rounds):
-                for (name, mode) in zip(results, ("none", "streams", "browsers")):
-                    if mode != "browsers":
+                for name, (mode, count) in modes.items():
+                    if driver and mode != "browsers":
                         for handle in driver.window_handles:
                             driver.switch_to.window(handle)
                             driver.get("about:blank")
-                    results[name].append(one_job(server, http, mode, args.pages, args.duration,
+                    results[name].append(one_job(server, http, mode, count, args.duration,
                                                  driver))
                 print(f"round {r + 1}: " + ", ".join(f"{k} {v[-1]:.3g}" for k, v in results.items()),
                       flush=True)
         finally:
-            driver.quit()
+            if driver:
+                driver.quit()
             server.stop()
     base = statistics.median(results["no page"])
     for name, values in results.items():

@@ -110,7 +110,10 @@ class Streams:
     def open(self, identity, job, timeout_s=5.0):
         """Opens one stream and returns its answer's status and headers; kept open if 200."""
         sock = self.request(identity, job)
-        status, headers = read_head(sock, timeout_s)
+        try:
+            status, headers = read_head(sock, timeout_s)
+        except AssertionError as error:
+            raise AssertionError(f"stream {len(self.sockets) + 1} of those open: {error}") from None
         if status == 200:
             sock.setblocking(False)
             with self.lock:
