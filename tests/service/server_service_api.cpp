@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <filesystem>
 #include <fstream>
 #include <future>
 #include <random>
@@ -22,8 +21,8 @@
 #include "server/service/simulation_service.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
+#include "temp_store.h"
 
-namespace fs = std::filesystem;
 using namespace hotbed;
 using namespace hotbed::server;
 
@@ -50,12 +49,6 @@ v1::CaseSpec small_case(int count = 20) {
 class Server {
  public:
   explicit Server(const std::string& tokens = "", CaseLimits limits = {}) {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("hotbed-service-test-" + std::to_string(rd()));
-    fs::create_directories(dir_);
-    auto opened = JobStore::open(dir_ / "data");
-    EXPECT_TRUE(opened.ok());
-    store_ = std::move(*opened);
     Authenticator auth = Authenticator::local();
     if (!tokens.empty()) {
       auto parsed = Authenticator::from_text(tokens, "tokens");
@@ -85,9 +78,6 @@ class Server {
   ~Server() {
     stop();
     service_.reset();
-    store_.reset();
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
   }
 
   /// Shuts the server down as hotbed-server does on SIGTERM.
@@ -106,8 +96,7 @@ class Server {
   int submits() const { return submits_; }
 
  private:
-  fs::path dir_;
-  std::unique_ptr<JobStore> store_;
+  test_support::TempStore store_{"hotbed-service-test"};
   StreamHub hub_;
   std::unique_ptr<SimulationService> service_;
   std::unique_ptr<grpc::Server> server_;

@@ -5,9 +5,7 @@
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 #include "hotbed/core/sha256.h"
@@ -15,17 +13,14 @@
 #include "server/service/simulation_service.h"
 #include "server/store/job_store.h"
 #include "server/worker/worker_pool.h"
+#include "temp_store.h"
 
-namespace fs = std::filesystem;
 using namespace hotbed;
 using namespace hotbed::server;
 
 TEST(ServerServiceWithWorkers, ASmallCaseRunsToTheEnd) {
-  std::random_device rd;
-  const fs::path dir = fs::temp_directory_path() / ("hotbed-e2e-" + std::to_string(rd()));
-  auto opened = JobStore::open(dir);
-  ASSERT_TRUE(opened.ok());
-  JobStore& store = **opened;
+  const test_support::TempStore temp("hotbed-e2e");
+  JobStore& store = temp.store();
   StreamHub hub;
   CancelRegistry cancels;
   WorkerOptions worker_options;
@@ -100,7 +95,7 @@ TEST(ServerServiceWithWorkers, ASmallCaseRunsToTheEnd) {
     }
     ASSERT_TRUE(reader->Finish().ok());
   }
-  std::ifstream in(dir / "jobs" / job.id() / "results.h5", std::ios::binary);
+  std::ifstream in(store.data_dir() / "jobs" / job.id() / "results.h5", std::ios::binary);
   std::ostringstream on_disk;
   on_disk << in.rdbuf();
   EXPECT_EQ(data, on_disk.str());
@@ -112,6 +107,4 @@ TEST(ServerServiceWithWorkers, ASmallCaseRunsToTheEnd) {
   server->Wait();
   pool.stop(true);
   service.reset();
-  std::error_code ec;
-  fs::remove_all(dir, ec);
 }

@@ -4,23 +4,20 @@
 // without it (a browser would show the job RUNNING for ever).
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <chrono>
 #include <condition_variable>
-#include <filesystem>
-#include <memory>
 #include <string>
 #include <thread>
 
 #include "server/dashboard/job_event_stream.h"
 #include "server/events/event_kinds.h"
 #include "server/events/job_transition.h"
+#include "temp_store.h"
 
 namespace hotbed::server {
 namespace {
 
-namespace fs = std::filesystem;
 using std::chrono::steady_clock;
 
 int count(const std::string& text, const std::string& what) {
@@ -32,21 +29,11 @@ int count(const std::string& text, const std::string& what) {
 class JobEventStreamTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "hotbed-sse-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-    auto opened = JobStore::open(root_ / "data");
-    ASSERT_TRUE(opened.ok());
-    store_ = std::move(*opened);
     auto job = store_->submit(SubmitSpec{"", "alice", "job", {}, R"({"name": "x"})", {}});
     ASSERT_TRUE(job.ok());
     id_ = job->id;
     auto claimed = store_->next_queued();  // QUEUED → RUNNING
     ASSERT_TRUE(claimed.ok() && claimed->has_value());
-  }
-  void TearDown() override {
-    store_.reset();
-    fs::remove_all(root_);
   }
 
   void log(const std::string& text) {
@@ -85,8 +72,7 @@ class JobEventStreamTest : public ::testing::Test {
     return all;
   }
 
-  fs::path root_;
-  std::unique_ptr<JobStore> store_;
+  test_support::TempStore store_{"hotbed-sse"};
   StreamHub hub_;
   std::string id_;
   std::mutex mutex_;

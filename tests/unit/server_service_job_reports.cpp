@@ -4,29 +4,20 @@
 // waits; STOPPED ends a cancelled job CANCELLED and leaves any other RUNNING for a new attempt.
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
-#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "hotbed/core/sha256.h"
 #include "server/service/job_report_service.h"
+#include "temp_store.h"
 
 namespace hotbed::server {
 namespace {
 
-namespace fs = std::filesystem;
-
 class JobReportsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "hotbed-reports-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-    auto opened = JobStore::open(root_ / "data");
-    ASSERT_TRUE(opened.ok());
-    store_ = std::move(*opened);
     service_ =
         std::make_unique<JobReportService>(*store_, hub_, [this](double t) { throughput_ = t; });
     auto job = store_->submit(SubmitSpec{"", "alice", "job", {}, R"({"name": "x"})", {}});
@@ -35,11 +26,6 @@ class JobReportsTest : public ::testing::Test {
     auto claimed = store_->next_queued();
     ASSERT_TRUE(claimed.ok() && claimed->has_value());
     ASSERT_TRUE(store_->place(id_, "77", sha256_hex(kToken)).ok());
-  }
-  void TearDown() override {
-    service_.reset();
-    store_.reset();
-    fs::remove_all(root_);
   }
 
   v1::ReportRequest request(int first_seq, int count) const {
@@ -67,8 +53,7 @@ class JobReportsTest : public ::testing::Test {
   JobRecord job() { return *store_->find(id_); }
 
   static constexpr const char* kToken = "t0ken";
-  fs::path root_;
-  std::unique_ptr<JobStore> store_;
+  test_support::TempStore store_{"hotbed-reports"};
   StreamHub hub_;
   std::unique_ptr<JobReportService> service_;
   std::string id_;

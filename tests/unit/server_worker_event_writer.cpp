@@ -3,38 +3,26 @@
 // newest progress update wins; the destructor stores what is still queued.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
 #include "server/worker/event_writer.h"
+#include "temp_store.h"
 
 using namespace hotbed::server;
-namespace fs = std::filesystem;
 
 namespace {
 
 struct Fixture {
-  fs::path dir;
-  std::unique_ptr<JobStore> store;
+  hotbed::test_support::TempStore store{"hotbed-event-writer"};
   std::string id;
 
   Fixture() {
-    dir = fs::temp_directory_path() /
-          ("hotbed_event_writer_" +
-           std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir);
-    store = std::move(*JobStore::open(dir));
     id = store->submit({"", "alice", "job", {}, "{}", {}})->id;
     auto claimed = store->next_queued();
     EXPECT_TRUE(claimed.ok() && claimed->has_value());
-  }
-  ~Fixture() {
-    store.reset();
-    fs::remove_all(dir);
   }
 };
 

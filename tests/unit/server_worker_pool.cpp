@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -25,6 +24,7 @@
 #include "hotbed/v1/service.pb.h"
 #include "server/worker/job_events.h"
 #include "server/worker/worker_pool.h"
+#include "temp_store.h"
 
 using namespace hotbed;
 using test_support::read;
@@ -148,24 +148,6 @@ std::vector<v1::JobState> state_path(const Decoded& d) {
 
 class WorkerPoolTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::string pattern = (fs::temp_directory_path() / "hotbed-worker-XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    root_ = pattern;
-    open_store();
-  }
-  void TearDown() override {
-    store_.reset();
-    fs::remove_all(root_);
-  }
-
-  void open_store() {
-    store_.reset();
-    auto s = JobStore::open(root_ / "data");
-    ASSERT_TRUE(s.ok()) << s.error().to_string();
-    store_ = std::move(*s);
-  }
-
   std::unique_ptr<WorkerPool> make_pool(int max_concurrent = 1) {
     WorkerOptions o;
     o.total_threads = max_concurrent;  // one engine thread per job: repeatable results
@@ -213,8 +195,7 @@ class WorkerPoolTest : public ::testing::Test {
 
   fs::path job_dir(const std::string& id) { return *store_->job_dir(id); }
 
-  fs::path root_;
-  std::unique_ptr<JobStore> store_;
+  test_support::TempStore store_{"hotbed-worker"};
   StreamHub hub_;
   CancelRegistry cancels_;
 };
@@ -491,7 +472,7 @@ TEST_F(WorkerPoolTest, ADrainedJobResumesAndEqualsAnUninterruptedRun) {
   EXPECT_LT(stopped_at, stopped.progress.total_steps);
 
   // A restart: a new store handle, crash recovery, a new pool, and a reference job.
-  open_store();
+  store_.reopen();
   auto requeued = store_->requeue_running();
   ASSERT_TRUE(requeued.ok());
   ASSERT_EQ(requeued->size(), 1u);
