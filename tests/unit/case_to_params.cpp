@@ -138,6 +138,17 @@ TEST(CaseToParams, AbsentFieldsTakeTheParamsDefaults) {
   EXPECT_EQ(p->gas.cells_z, defaults.gas.cells_z);
   EXPECT_TRUE(p->geometry.walls.bottom);
   EXPECT_TRUE(p->energy.enabled);
+  EXPECT_EQ(p->gas.inlet_velocity_ramp, 0.0);  // the full inlet at once, as before the ramp
+  EXPECT_FALSE(to_spec(*p).gas().has_inlet_velocity_ramp_s());
+}
+
+TEST(CaseToParams, AnInletRampIsTakenAndWrittenBack) {
+  const auto p = to_params(json_case(R"({"particles": {"species": [{"count": 4}]},
+                                         "gas": {"inlet_velocity_ramp_s": 0.5}})"),
+                           {});
+  ASSERT_TRUE(p) << p.error().to_string();
+  EXPECT_DOUBLE_EQ(p->gas.inlet_velocity_ramp, 0.5);
+  EXPECT_DOUBLE_EQ(to_spec(*p).gas().inlet_velocity_ramp_s(), 0.5);
 }
 
 TEST(CaseToParams, WallFrictionFollowsFrictionUnlessSet) {
@@ -158,7 +169,7 @@ TEST(CaseToParams, ReportsEveryRangeErrorAtOnce) {
     "particles": {"species": [{"count": -3, "diameter_m": 0}, {"count": 10}]},
     "geometry": {"width_m": 0},
     "contact": {"normal_stiffness_n_per_m": -800, "restitution": 1.7, "friction": -0.1},
-    "gas": {"cells_x": 0, "voidage_floor": 1},
+    "gas": {"cells_x": 0, "voidage_floor": 1, "inlet_velocity_ramp_s": -0.5},
     "bridges": {"neck_cap": 0, "start_delay_s": -0.1},
     "numerics": {"duration_s": -1},
     "output": {"stats_interval_s": 0, "log_bins": 0}
@@ -177,6 +188,7 @@ TEST(CaseToParams, ReportsEveryRangeErrorAtOnce) {
                           "contact.friction",
                           "gas.cells_x",
                           "gas.voidage_floor",
+                          "gas.inlet_velocity_ramp_s",
                           "bridges.neck_cap",
                           "bridges.start_delay_s",
                           "numerics.duration_s",

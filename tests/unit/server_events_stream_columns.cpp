@@ -38,6 +38,7 @@ stats::FrameStats full_frame() {
   f.bridges = 22;
   f.sintered_pairs = 23;
   f.gas_outlet_temperature = 390.5;
+  f.inlet_superficial_velocity = 0.45;
   f.bed = stats::BedStats{310.0, 1.04, 0.065, 0.18, {}};
   f.defluidization = stats::Defluidization{0.1, 0.2, 0.3, 0.4, 0.27};
   return f;

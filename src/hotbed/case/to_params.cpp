@@ -313,6 +313,7 @@ class Converter {
     HOTBED_TAKE(out.outlet_pressure, g, outlet_pressure_pa);
     HOTBED_TAKE(out.inlet_superficial_velocity, g, inlet_superficial_velocity_m_per_s);
     HOTBED_TAKE(out.inlet_temperature, g, inlet_temperature_k);
+    HOTBED_TAKE(out.inlet_velocity_ramp, g, inlet_velocity_ramp_s);
     HOTBED_TAKE(out.cells_x, g, cells_x);
     HOTBED_TAKE(out.cells_z, g, cells_z);
     switch (g.drag()) {
@@ -348,6 +349,7 @@ class Converter {
     check_.positive("gas.outlet_pressure_pa", out.outlet_pressure);
     check_.non_negative("gas.inlet_superficial_velocity_m_per_s", out.inlet_superficial_velocity);
     check_.positive("gas.inlet_temperature_k", out.inlet_temperature);
+    check_.non_negative("gas.inlet_velocity_ramp_s", out.inlet_velocity_ramp);
     check_.at_least("gas.cells_x", out.cells_x, 1);
     check_.at_least("gas.cells_z", out.cells_z, 1);
     check_.in_interval("gas.voidage_floor", out.voidage_floor, 0.0, 1.0, true, true);
@@ -595,6 +597,8 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
                           : v1::SIDE_WALL_CONDITION_NO_SLIP);
   gas->set_voidage_floor(p.gas.voidage_floor);
   gas->set_initial_temperature_k(p.gas.initial_temperature);
+  // Only when on: a case without a ramp reads back as it was written, its hash unchanged.
+  if (p.gas.inlet_velocity_ramp > 0.0) gas->set_inlet_velocity_ramp_s(p.gas.inlet_velocity_ramp);
 
   v1::Energy* e = s.mutable_energy();
   e->set_enabled(p.energy.enabled);

@@ -97,6 +97,8 @@ class GasEnergySolver {
   const gas::GasGrid& grid() const { return grid_; }
   double inlet_temperature() const { return inlet_temperature_; }
   double inlet_superficial_velocity() const { return inlet_velocity_; }
+  /// U [m/s] from the next step on; the gas solver's of the same step (a ramped inlet).
+  void set_inlet_velocity(double u) { inlet_velocity_ = u; }
   double voidage_floor() const { return voidage_floor_; }
   /// α = k/(ρ cp) [m²/s].
   double thermal_diffusivity() const { return conductivity_ / rho_cp_; }

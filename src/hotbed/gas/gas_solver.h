@@ -92,6 +92,9 @@ class GasSolver {
   const GasGrid& grid() const { return grid_; }
   const GasProperties& properties() const { return properties_; }
   const GasSolverSettings& settings() const { return settings_; }
+  /// U [m/s] through the distributor from the next step on (a ramped inlet, gas/inlet_ramp.h);
+  /// the pressure matrix does not depend on it.
+  void set_inlet_velocity(double u) { settings_.inlet_superficial_velocity = u; }
 
  private:
   struct PressureSystem;

@@ -132,7 +132,8 @@ struct GasParams {
   double molar_mass = 0.028965;       ///< [kg/mol] for the ideal-gas density
   double outlet_pressure = 101325.0;  ///< [Pa]
   double inlet_superficial_velocity = 0.75;  ///< U [m/s]
-  double inlet_temperature = 383.15;         ///< [K]
+  double inlet_velocity_ramp = 0.0;   ///< t_ramp [s]: U rises from 0 over this (gas/inlet_ramp.h)
+  double inlet_temperature = 383.15;  ///< [K]
   int cells_x = 20;
   int cells_z = 80;
   DragModel drag = DragModel::kGidaspow;

@@ -2,6 +2,7 @@
 
 #include "hotbed/core/timer.h"
 #include "hotbed/coupling/voidage_deposition.h"
+#include "hotbed/gas/inlet_ramp.h"
 
 namespace hotbed::sim {
 
@@ -10,7 +11,11 @@ GasCoupling::GasCoupling(const params::CaseParams& p)
       drag_(solver_.grid(), solver_.properties().density, solver_.properties().viscosity,
             p.gas.drag, p.gas.voidage_floor),
       cfd_dt_(p.numerics.cfd_time_step),
-      dem_dt_(p.numerics.dem_time_step) {
+      dem_dt_(p.numerics.dem_time_step),
+      full_inlet_velocity_(p.gas.inlet_superficial_velocity),
+      inlet_ramp_(p.gas.inlet_velocity_ramp) {
+  // A ramped inlet starts from gas at rest.
+  solver_.set_inlet_velocity(gas::ramped_inlet_velocity(full_inlet_velocity_, inlet_ramp_, 0.0));
   if (!p.energy.enabled) return;
   energy_.emplace(p);
   std::vector<double> heat_capacity;
@@ -42,8 +47,12 @@ void GasCoupling::deposit(SimulationState& s) const {
   coupling::deposit_voidage(s.gas.grid, s.particles, s.gas.voidage);
 }
 
-Status GasCoupling::gas_step(SimulationState& s, bool first) {
+Status GasCoupling::gas_step(SimulationState& s, bool first, double since_gas_on) {
   WallTimer timer;
+  const double inlet =
+      gas::ramped_inlet_velocity(full_inlet_velocity_, inlet_ramp_, since_gas_on + cfd_dt_);
+  solver_.set_inlet_velocity(inlet);
+  if (energy_) energy_->set_inlet_velocity(inlet);
   s.gas.voidage_old = s.gas.voidage;
   deposit(s);
   if (first) {

@@ -36,8 +36,9 @@ class GasCoupling : public ParticleForcing {
   void allocate(SimulationState& s) const;
   /// Deposits the particles' voidage into s.gas.voidage (statistics while the gas is off).
   void deposit(SimulationState& s) const;
-  /// One CFD step (1–4 above); `first` for the step that switches the gas on.
-  Status gas_step(SimulationState& s, bool first);
+  /// One CFD step (1–4 above) from `since_gas_on` [s] after gas-on; `first` for the step that
+  /// switches the gas on. The inlet velocity is the ramp's at the step's end (gas/inlet_ramp.h).
+  Status gas_step(SimulationState& s, bool first, double since_gas_on);
   /// Step 5: adds every sphere's frozen drag (and heat) for one DEM sub-step.
   void add_forces(particles::ParticleStore& p) override;
 
@@ -60,6 +61,8 @@ class GasCoupling : public ParticleForcing {
   /// ΔP [Pa] inlet to outlet, net of the gas head.
   double pressure_drop(const SimulationState& s) const { return solver_.pressure_drop(s.gas); }
   const gas::GasSolver& solver() const { return solver_; }
+  /// U [m/s] the distributor gave in the latest gas step.
+  double inlet_velocity() const { return solver_.settings().inlet_superficial_velocity; }
 
  private:
   gas::GasSolver solver_;
@@ -68,6 +71,8 @@ class GasCoupling : public ParticleForcing {
   std::optional<energy::HeatCoupling> heat_;
   double cfd_dt_;
   double dem_dt_;
+  double full_inlet_velocity_;  ///< U [m/s]
+  double inlet_ramp_;           ///< t_ramp [s]
   double gas_seconds_ = 0.0;
   double coupling_seconds_ = 0.0;
   double heat_seconds_ = 0.0;

@@ -286,6 +286,9 @@ Status Runner::emit_frame() {
   f.elutriated_spheres = static_cast<std::int64_t>(state_.elutriated.size());
   f.elutriated_mass = elutriated_mass(state_);
   if (gas_) f.gas_outlet_temperature = stats::gas_outlet_temperature(state_.gas);
+  if (gas_)  // 0 until the first gas step has been made
+    f.inlet_superficial_velocity =
+        gas_flows() && state_.step > schedule_.settle_steps ? gas_->inlet_velocity() : 0.0;
   if (f.bed && gas_flows() && state_.step > schedule_.settle_steps) {
     stats::add_frame(state_.pressure_window, state_.time, f.bed->pressure_drop_ratio);
     f.defluidization = stats::defluidization(state_.particles, state_.gas.grid, *f.bed,
@@ -415,7 +418,11 @@ std::optional<stats::BedStats> Runner::bed_stats() {
 
 Status Runner::advance() {
   if (gas_flows() && (state_.step - schedule_.settle_steps) % schedule_.cfd_every == 0) {
-    if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps); !s.ok()) return s;
+    const double since_gas_on =
+        static_cast<double>(state_.step - schedule_.settle_steps) * p_.numerics.dem_time_step;
+    if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps, since_gas_on);
+        !s.ok())
+      return s;
   }
   // Settling only prepares the packing: bridges grow from its end (or later, by the case).
   const bool bridging = state_.step >= schedule_.bridge_steps;

@@ -90,6 +90,12 @@ std::vector<FrameColumn> make_columns() {
       bed("pressure_drop_ratio", "pressure_drop_ratio", &BedStats::pressure_drop_ratio),
       bed("bed_height", "bed_height_m", &BedStats::bed_height),
       bed("bubble_fraction", "bubble_fraction", &BedStats::bubble_fraction),
+      {"inlet_superficial_velocity", "inlet_superficial_velocity_m_per_s", false,
+       [](const FrameStats& f) -> std::optional<ColumnValue> {
+         if (!f.inlet_superficial_velocity) return std::nullopt;
+         return ColumnValue(*f.inlet_superficial_velocity);
+       },
+       [](FrameStats& f, ColumnValue v) { f.inlet_superficial_velocity = as_double(v); }},
   };
 }
 

@@ -55,6 +55,9 @@ struct FrameStats {
   std::optional<Defluidization> defluidization;
   /// In a case with gas: the mixing-cup gas temperature at the outlet [K].
   std::optional<double> gas_outlet_temperature;
+  /// In a case with gas: U [m/s] the distributor gave in the latest gas step (0 while settling;
+  /// rising over gas.inlet_velocity_ramp_s after gas-on).
+  std::optional<double> inlet_superficial_velocity;
   /// With solid bridges: touching contacts with a bridge, and pairs sintered so far.
   std::optional<std::int64_t> bridges;
   std::int64_t sintered_pairs = 0;
