@@ -9,6 +9,9 @@ points below 90 % of the plateau) reaches the plateau: the mean ΔP of the falli
 overshoot of lifting a packed bed against its walls (and the start-up of each velocity step).
 
 usage: umf_curve.py HOTBED_CLI SOURCE_DIR OUT_DIR [--segment 0.2] [--threads 2] [--analyse-only]
+                   [--set FIELD=VALUE ...]
+--set passes case overrides to every segment, e.g. --set gas.voidage_model=VOIDAGE_MODEL_MONOLAYER_3D
+for the curve with the monolayer's 3-D voidage.
 Fails (exit 1) when the plateau is not within 10 % of the bed weight per area or the measured
 Umf is outside 0.1–0.6 m/s.
 """
@@ -32,7 +35,7 @@ SAUTER = 0.922e-3   # m
 MU, RHO = 1.85e-5, 0.9213  # Pa s, kg/m³: the case's gas (table viscosity, ideal gas at 110 °C)
 
 
-def run_segments(cli, case, out, segment, threads):
+def run_segments(cli, case, out, segment, threads, overrides=()):
     run_dir = os.path.join(out, "run")
     checkpoint = os.path.join(run_dir, "checkpoint.h5")
     speeds = RISING + FALLING
@@ -41,6 +44,8 @@ def run_segments(cli, case, out, segment, threads):
                    "--set", f"gas.inlet_superficial_velocity_m_per_s={u}",
                    "--set", f"numerics.duration_s={(k + 1) * segment:.6f}",
                    "--set", "output.snapshot_interval_s=0"]
+        for override in overrides:
+            command += ["--set", override]
         if k > 0:
             command += ["--restart", checkpoint]
         done = subprocess.run(command, capture_output=True, text=True)
@@ -65,6 +70,8 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--segment", type=float, default=0.2)
     parser.add_argument("--threads", type=int, default=2)
+    parser.add_argument("--set", action="append", default=[], dest="overrides",
+                        help="a case override for every segment (repeatable)")
     parser.add_argument("--analyse-only", action="store_true",
                         help="use OUT_DIR/run/results.h5 of an earlier run")
     args = parser.parse_args()
@@ -73,7 +80,8 @@ def main():
     if args.analyse_only:
         speeds, results = RISING + FALLING, os.path.join(args.out, "run", "results.h5")
     else:
-        speeds, results = run_segments(args.cli, case, args.out, args.segment, args.threads)
+        speeds, results = run_segments(args.cli, case, args.out, args.segment, args.threads,
+                                       args.overrides)
 
     with h5py.File(results) as f:
         t = f["timeseries/time"][:]

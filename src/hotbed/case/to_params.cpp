@@ -338,6 +338,17 @@ class Converter {
       default:
         unknown_enum("gas.side_walls", g.side_walls(), v1::SideWallCondition_descriptor());
     }
+    switch (g.voidage_model()) {
+      case v1::VOIDAGE_MODEL_UNSPECIFIED:
+      case v1::VOIDAGE_MODEL_SLAB:
+        out.voidage_model = params::VoidageModel::kSlab;
+        break;
+      case v1::VOIDAGE_MODEL_MONOLAYER_3D:
+        out.voidage_model = params::VoidageModel::kMonolayer3D;
+        break;
+      default:
+        unknown_enum("gas.voidage_model", g.voidage_model(), v1::VoidageModel_descriptor());
+    }
     HOTBED_TAKE(out.voidage_floor, g, voidage_floor);
     HOTBED_TAKE(out.initial_temperature, g, initial_temperature_k);
     check_.positive("gas.viscosity_pa_s", out.viscosity);
@@ -599,6 +610,8 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
   gas->set_initial_temperature_k(p.gas.initial_temperature);
   // Only when on: a case without a ramp reads back as it was written, its hash unchanged.
   if (p.gas.inlet_velocity_ramp > 0.0) gas->set_inlet_velocity_ramp_s(p.gas.inlet_velocity_ramp);
+  if (p.gas.voidage_model == params::VoidageModel::kMonolayer3D)
+    gas->set_voidage_model(v1::VOIDAGE_MODEL_MONOLAYER_3D);
 
   v1::Energy* e = s.mutable_energy();
   e->set_enabled(p.energy.enabled);

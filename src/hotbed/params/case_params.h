@@ -120,6 +120,9 @@ struct GravityParams {
 enum class DragModel { kGidaspow, kHuilinGidaspow };
 enum class SideWallCondition { kNoSlip, kFreeSlip };
 enum class GasProperties { kTable, kPhysicalAir };
+/// How the spheres' voidage is taken: over the slab between the plates, or as the 3-D voidage
+/// of the monolayer (coupling/monolayer_voidage.h).
+enum class VoidageModel { kSlab, kMonolayer3D };
 
 /// Volume-averaged gas (PHYSICS.md §3); solved by the gas module.
 struct GasParams {
@@ -138,6 +141,7 @@ struct GasParams {
   int cells_z = 80;
   DragModel drag = DragModel::kGidaspow;
   SideWallCondition side_walls = SideWallCondition::kNoSlip;
+  VoidageModel voidage_model = VoidageModel::kSlab;
   double voidage_floor = 0.3;           ///< ε clamp for the solver only
   double initial_temperature = 368.15;  ///< [K] gas in the bed at gas-on
 };

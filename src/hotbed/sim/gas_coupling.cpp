@@ -1,6 +1,7 @@
 #include "hotbed/sim/gas_coupling.h"
 
 #include "hotbed/core/timer.h"
+#include "hotbed/coupling/monolayer_voidage.h"
 #include "hotbed/coupling/voidage_deposition.h"
 #include "hotbed/gas/inlet_ramp.h"
 
@@ -13,7 +14,8 @@ GasCoupling::GasCoupling(const params::CaseParams& p)
       cfd_dt_(p.numerics.cfd_time_step),
       dem_dt_(p.numerics.dem_time_step),
       full_inlet_velocity_(p.gas.inlet_superficial_velocity),
-      inlet_ramp_(p.gas.inlet_velocity_ramp) {
+      inlet_ramp_(p.gas.inlet_velocity_ramp),
+      voidage_model_(p.gas.voidage_model) {
   // A ramped inlet starts from gas at rest.
   solver_.set_inlet_velocity(gas::ramped_inlet_velocity(full_inlet_velocity_, inlet_ramp_, 0.0));
   if (!p.energy.enabled) return;
@@ -44,7 +46,10 @@ void GasCoupling::allocate(SimulationState& s) const {
 }
 
 void GasCoupling::deposit(SimulationState& s) const {
-  coupling::deposit_voidage(s.gas.grid, s.particles, s.gas.voidage);
+  if (voidage_model_ == params::VoidageModel::kMonolayer3D)
+    coupling::deposit_monolayer_voidage(s.gas.grid, s.particles, s.gas.voidage);
+  else
+    coupling::deposit_voidage(s.gas.grid, s.particles, s.gas.voidage);
 }
 
 Status GasCoupling::gas_step(SimulationState& s, bool first, double since_gas_on) {

@@ -73,6 +73,7 @@ class GasCoupling : public ParticleForcing {
   double dem_dt_;
   double full_inlet_velocity_;  ///< U [m/s]
   double inlet_ramp_;           ///< t_ramp [s]
+  params::VoidageModel voidage_model_;
   double gas_seconds_ = 0.0;
   double coupling_seconds_ = 0.0;
   double heat_seconds_ = 0.0;
