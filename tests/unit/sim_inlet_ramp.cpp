@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include "hotbed/gas/inlet_ramp.h"
@@ -42,6 +43,22 @@ params::CaseParams small_bed(double ramp) {
   return p;
 }
 
+/// The case run into `dir`: its frames' times and inlet velocities from results.h5.
+std::pair<std::vector<double>, std::vector<double>> inlet_series(const params::CaseParams& p,
+                                                                 const fs::path& dir) {
+  auto run = test_support::run_in_fresh_dir(p, dir, 1);
+  EXPECT_TRUE(run.ok()) << run.error().to_string();
+  auto file = io::Hdf5File::open(dir / "results.h5");
+  if (!run.ok() || !file.ok()) return {};
+  auto time = file->read<double>("/timeseries/time");
+  auto inlet = file->read<double>("/timeseries/inlet_superficial_velocity");
+  if (!time.ok() || !inlet.ok()) {
+    ADD_FAILURE() << "results.h5 has no inlet velocity column";
+    return {};
+  }
+  return {*time, *inlet};
+}
+
 }  // namespace
 
 TEST(InletRamp, RisesLinearlyToTheFullVelocity) {
@@ -53,16 +70,10 @@ TEST(InletRamp, RisesLinearlyToTheFullVelocity) {
 }
 
 TEST(InletRamp, TheRunsInletFollowsTheRampAndTheEnergyBalanceAgrees) {
-  const fs::path dir = fs::temp_directory_path() / "hotbed_inlet_ramp";
   const params::CaseParams p = small_bed(kRamp);
-  auto run = test_support::run_in_fresh_dir(p, dir, 1);
-  ASSERT_TRUE(run.ok()) << run.error().to_string();
-
-  auto file = io::Hdf5File::open(dir / "results.h5");
-  ASSERT_TRUE(file.ok());
-  const auto time = *file->read<double>("/timeseries/time");
-  const auto inlet = *file->read<double>("/timeseries/inlet_superficial_velocity");
+  const auto [time, inlet] = inlet_series(p, fs::temp_directory_path() / "hotbed_inlet_ramp");
   ASSERT_EQ(time.size(), inlet.size());
+  ASSERT_FALSE(time.empty());
   // A frame reports the inlet of the latest gas step, which ends at most one CFD step after
   // the frame's time.
   const double one_step = kU * p.numerics.cfd_time_step / kRamp;
@@ -88,15 +99,11 @@ TEST(InletRamp, TheRunsInletFollowsTheRampAndTheEnergyBalanceAgrees) {
 }
 
 TEST(InletRamp, WithoutARampTheInletIsFullFromGasOn) {
-  const fs::path dir = fs::temp_directory_path() / "hotbed_inlet_no_ramp";
   params::CaseParams p = small_bed(0.0);
   p.numerics.duration = 0.01;
-  auto run = test_support::run_in_fresh_dir(p, dir, 1);
-  ASSERT_TRUE(run.ok()) << run.error().to_string();
-  auto file = io::Hdf5File::open(dir / "results.h5");
-  ASSERT_TRUE(file.ok());
-  const auto time = *file->read<double>("/timeseries/time");
-  const auto inlet = *file->read<double>("/timeseries/inlet_superficial_velocity");
+  const auto [time, inlet] = inlet_series(p, fs::temp_directory_path() / "hotbed_inlet_no_ramp");
+  ASSERT_EQ(time.size(), inlet.size());
+  ASSERT_FALSE(time.empty());
   for (std::size_t n = 0; n < time.size(); ++n)
     EXPECT_EQ(inlet[n], time[n] > kSettle + 1e-9 ? kU : 0.0) << "t = " << time[n];
 }
