@@ -275,7 +275,7 @@ HttpReply DashboardServer::events(const Viewer& who, const std::string& job_id,
   HttpReply out;
   out.response.content_type = "text/event-stream";
   out.response.set_header("X-Accel-Buffering", "no");
-  out.stream = std::make_shared<JobEventStream>(store_, hub_, job_id, from);
+  out.stream = std::make_shared<JobEventStream>(store_, hub_, job_id, from, &messages_);
   out.on_close = [this, identity = who.identity] {
     quota_.release(identity);
     metrics_.dashboard_stream(-1);

@@ -28,6 +28,7 @@
 #include "server/dashboard/browser_sessions.h"
 #include "server/dashboard/http_listener.h"
 #include "server/dashboard/login_backoff.h"
+#include "server/dashboard/sse_message_cache.h"
 #include "server/dashboard/stream_quota.h"
 #include "server/service/auth.h"
 #include "server/store/job_store.h"
@@ -72,6 +73,7 @@ class DashboardServer {
   BrowserSessions sessions_;
   LoginBackoff backoff_;
   StreamQuota quota_;
+  SseMessageCache messages_;
   std::unique_ptr<HttpListener> listener_;
 };
 

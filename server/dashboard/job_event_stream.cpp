@@ -24,9 +24,10 @@ std::optional<std::string> job_event_json(const v1::JobEvent& event) {
 }
 
 JobEventStream::JobEventStream(JobStore& store, StreamHub& hub, std::string job_id,
-                               std::int64_t from_seq)
+                               std::int64_t from_seq, SseMessageCache* cache)
     : store_(store),
       hub_(hub),
+      cache_(cache),
       job_id_(std::move(job_id)),
       next_seq_(std::max<std::int64_t>(1, from_seq)),
       last_sent_(std::chrono::steady_clock::now()) {
@@ -61,17 +62,28 @@ std::optional<std::string> JobEventStream::read_events() {
   std::string chunk;
   for (const JobEvent& e : events) {
     next_seq_ = e.seq + 1;
-    const auto event = to_proto(e);
-    const auto json = event ? job_event_json(*event) : std::nullopt;
-    if (!json) continue;
-    chunk += sse_message(e.seq, e.kind, *json);
-    if (is_terminal_event(*event)) {
+    const auto message = message_of(e);
+    if (!message) continue;
+    chunk += message->text;
+    if (message->terminal) {
       chunk += "event: end\ndata: {}\n\n";
       ended_ = true;
       break;
     }
   }
   return chunk;
+}
+
+std::shared_ptr<const SseMessageCache::Message> JobEventStream::message_of(const JobEvent& e) {
+  if (cache_)
+    if (auto cached = cache_->find(job_id_, e.seq)) return cached;
+  const auto event = to_proto(e);
+  const auto json = event ? job_event_json(*event) : std::nullopt;
+  if (!json) return nullptr;
+  auto made = std::make_shared<const SseMessageCache::Message>(
+      SseMessageCache::Message{sse_message(e.seq, e.kind, *json), is_terminal_event(*event)});
+  if (cache_) cache_->put(job_id_, e.seq, made);
+  return made;
 }
 
 StreamSource::Poll JobEventStream::poll() {

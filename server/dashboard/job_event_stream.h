@@ -18,6 +18,7 @@
 
 #include "hotbed/v1/service.pb.h"
 #include "server/dashboard/http_listener.h"
+#include "server/dashboard/sse_message_cache.h"
 #include "server/events/job_transition.h"
 #include "server/store/job_store.h"
 #include "server/stream/stream_hub.h"
@@ -30,7 +31,9 @@ class JobEventStream : public StreamSource {
   /// Events per chunk.
   static constexpr int kBatch = 128;
 
-  JobEventStream(JobStore& store, StreamHub& hub, std::string job_id, std::int64_t from_seq);
+  /// `cache` (optional) shares the messages with the job's other streams.
+  JobEventStream(JobStore& store, StreamHub& hub, std::string job_id, std::int64_t from_seq,
+                 SseMessageCache* cache = nullptr);
   ~JobEventStream() override;
   JobEventStream(const JobEventStream&) = delete;
   JobEventStream& operator=(const JobEventStream&) = delete;
@@ -44,9 +47,12 @@ class JobEventStream : public StreamSource {
   StreamHub::Listener listener();
   /// The events from next_seq_ on as SSE messages ("" if none; nullopt if the job is gone).
   std::optional<std::string> read_events();
+  /// One event's message, from the cache or made (and cached); nullptr if it cannot be made.
+  std::shared_ptr<const SseMessageCache::Message> message_of(const JobEvent& event);
 
   JobStore& store_;
   StreamHub& hub_;
+  SseMessageCache* cache_;
   const std::string job_id_;
   std::int64_t next_seq_;
   std::int64_t hub_token_ = 0;
