@@ -98,6 +98,7 @@ params::CaseParams small_gas_case(double duration) {
   p.settling.enabled = true;
   p.settling.duration = 0.001;
   p.output.stats_interval = 0.00045;
+  p.output.pressure_sample_interval = 0.0002;  // every second CFD step
   return p;
 }
 
@@ -126,6 +127,35 @@ TEST(Restart, WithGasEqualsTheUninterruptedRunBitForBit) {
       EXPECT_TRUE(a[k] == b[k] || (std::isnan(a[k]) && std::isnan(b[k]))) << column << " " << k;
   }
   EXPECT_EQ(read<double>(ra, "/profiles/voidage"), read<double>(rb, "/profiles/voidage"));
+  // 80 CFD steps, every second one sampled, none twice and none lost across the restart.
+  const auto samples = read<double>(ra, "/pressure_signal/time");
+  EXPECT_EQ(samples.size(), 40u);
+  EXPECT_EQ(samples, read<double>(rb, "/pressure_signal/time"));
+  EXPECT_EQ(read<double>(ra, "/pressure_signal/pressure_drop"),
+            read<double>(rb, "/pressure_signal/pressure_drop"));
+}
+
+TEST(Restart, PressureSamplesAreTheFieldsDeltaPAtTheirTimes) {
+  const fs::path dir = fresh_dir("pressure_signal");
+  ASSERT_TRUE(run_case(small_gas_case(0.008), dir).ok());
+  const fs::path r = dir / "results.h5";
+  const auto t = read<double>(r, "/pressure_signal/time");
+  const auto dp = read<double>(r, "/pressure_signal/pressure_drop");
+  ASSERT_EQ(t.size(), dp.size());
+  ASSERT_GE(t.size(), 2u);
+  EXPECT_NEAR(t[0], 0.001 + 1e-4, 1e-12) << "the first gas step's end";
+  for (std::size_t k = 1; k < t.size(); ++k) EXPECT_NEAR(t[k] - t[k - 1], 2e-4, 1e-12);
+  // Where a frame falls on a sample's time, the frame's ΔP is the sample's.
+  const auto frame_t = read<double>(r, "/timeseries/time");
+  const auto frame_dp = read<double>(r, "/timeseries/pressure_drop");
+  int matched = 0;
+  for (std::size_t j = 0; j < frame_t.size(); ++j)
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (std::abs(frame_t[j] - t[k]) < 1e-12) {
+        EXPECT_EQ(frame_dp[j], dp[k]) << "t = " << t[k];
+        ++matched;
+      }
+  EXPECT_GE(matched, 2);
 }
 
 // Past half a second of gas the defluidization index reads the spread of ΔP over the last

@@ -456,11 +456,13 @@ class Converter {
     HOTBED_TAKE(out.checkpoint_interval, o, checkpoint_interval_s);
     HOTBED_TAKE(out.agglomerate_size_bins, o, agglomerate_size_bins);
     HOTBED_TAKE(out.log_bins, o, log_bins);
+    HOTBED_TAKE(out.pressure_sample_interval, o, pressure_sample_interval_s);
     check_.positive("output.stats_interval_s", out.stats_interval);
     check_.non_negative("output.snapshot_interval_s", out.snapshot_interval);
     check_.non_negative("output.checkpoint_interval_s", out.checkpoint_interval);
     check_.at_least("output.agglomerate_size_bins", out.agglomerate_size_bins, 2);
     check_.at_least("output.log_bins", out.log_bins, 1);
+    check_.non_negative("output.pressure_sample_interval_s", out.pressure_sample_interval);
   }
 
   const fs::path& base_dir_;
@@ -651,6 +653,7 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
   o->set_checkpoint_interval_s(p.output.checkpoint_interval);
   o->set_agglomerate_size_bins(p.output.agglomerate_size_bins);
   o->set_log_bins(p.output.log_bins);
+  o->set_pressure_sample_interval_s(p.output.pressure_sample_interval);
 
   if (p.start_state.enabled()) {
     v1::StartState* st = s.mutable_start_state();

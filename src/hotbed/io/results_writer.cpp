@@ -80,8 +80,8 @@ Result<ResultsWriter> ResultsWriter::create(const std::filesystem::path& dir, co
 }
 
 Result<ResultsWriter> ResultsWriter::resume(const std::filesystem::path& dir, std::int64_t frames,
-                                            std::int64_t snapshots) {
-  if (frames < 0 || snapshots < 0) {
+                                            std::int64_t snapshots, std::int64_t pressure_samples) {
+  if (frames < 0 || snapshots < 0 || pressure_samples < 0) {
     return Error{(dir / kResultsName).string() + ": cannot resume at " + std::to_string(frames) +
                      " frames and " + std::to_string(snapshots) + " snapshots",
                  {}};
@@ -89,12 +89,13 @@ Result<ResultsWriter> ResultsWriter::resume(const std::filesystem::path& dir, st
   auto file = Hdf5File::open(dir / kResultsName, Access::kReadWrite);
   if (!file.ok()) return file.error();
   ResultsWriter writer(dir, std::move(file.value()));
-  if (Status s = writer.reload(frames, snapshots); !s.ok()) return s.error();
+  if (Status s = writer.reload(frames, snapshots, pressure_samples); !s.ok()) return s.error();
   return writer;
 }
 
 // Rebuilds the in-memory state from the file and drops what was written after the checkpoint.
-Status ResultsWriter::reload(std::int64_t frames, std::int64_t snapshots) {
+Status ResultsWriter::reload(std::int64_t frames, std::int64_t snapshots,
+                             std::int64_t pressure_samples) {
   const auto rows = static_cast<std::uint64_t>(frames);
   // Cuts the extendable dataset at `path` back to `rows` rows.
   const auto cut = [&](const std::string& path) -> Status {
@@ -143,6 +144,20 @@ Status ResultsWriter::reload(std::int64_t frames, std::int64_t snapshots) {
     } else if (Status s = cut("/profiles/" + name); !s.ok()) {
       return s;
     }
+  }
+
+  // The ΔP samples taken up to the checkpoint; none in a file of a version without them.
+  for (const char* path : {"/pressure_signal/time", "/pressure_signal/pressure_drop"}) {
+    if (!file_.exists(path)) {
+      if (pressure_samples > 0) return error(path, "is missing; the checkpoint expects samples");
+      continue;
+    }
+    auto dims = file_.dimensions(path);
+    if (!dims.ok()) return dims.error();
+    const auto kept = static_cast<std::uint64_t>(pressure_samples);
+    if (dims->empty() || (*dims)[0] < kept)
+      return error(path, "holds fewer samples than the checkpoint's " + std::to_string(kept));
+    if (Status s = file_.truncate(path, kept); !s.ok()) return s;
   }
 
   names = file_.children("/snapshots");
@@ -241,6 +256,24 @@ Status ResultsWriter::append_timeseries(const TimeseriesRow& row) {
     for (const auto& column : row.columns) columns_.push_back({column.name, column.value.index()});
   }
   ++timeseries_rows_;
+  return file_.flush();
+}
+
+Status ResultsWriter::append_pressure_samples(std::span<const double> time,
+                                              std::span<const double> pressure_drop) {
+  if (Status s = check_open(); !s.ok()) return s;
+  if (time.size() != pressure_drop.size())
+    return error("/pressure_signal", "needs one time per pressure sample: got " +
+                                         std::to_string(time.size()) + " times for " +
+                                         std::to_string(pressure_drop.size()) + " samples");
+  if (!file_.exists("/pressure_signal"))
+    if (Status s = file_.create_group("/pressure_signal"); !s.ok()) return s;
+  for (std::size_t n = 0; n < time.size(); ++n) {
+    if (Status s = file_.append("/pressure_signal/time", time[n]); !s.ok()) return s;
+    if (Status s = file_.append("/pressure_signal/pressure_drop", pressure_drop[n]); !s.ok())
+      return s;
+  }
+  // On disk before a checkpoint counts them.
   return file_.flush();
 }
 

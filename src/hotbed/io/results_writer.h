@@ -10,6 +10,8 @@
 //   /snapshots/NNNNNN/     attr time; position, velocity (n×3 float64), radius, temperature
 //                          (float64), body (int32, −1 for a free sphere), id (int32, the
 //                          sphere's index in the case; the spheres are listed in id order)
+//   /pressure_signal/      with gas: time [s] and pressure_drop [Pa] (float64, 1-D), ΔP sampled
+//                          every output.pressure_sample_interval_s as a plant's transducer would
 //   /elutriation/          once a sphere has left through the open top: one entry per sphere
 //                          that left, in the order they left: id (int32), time [s], mass [kg],
 //                          temperature [K] (float64)
@@ -110,7 +112,7 @@ class ResultsWriter {
   /// `frames` (timeseries, distribution counts, profiles) and later snapshots, written after
   /// that checkpoint, are dropped; status goes back to "RUNNING"; results.xmf is rewritten.
   static Result<ResultsWriter> resume(const std::filesystem::path& dir, std::int64_t frames,
-                                      std::int64_t snapshots);
+                                      std::int64_t snapshots, std::int64_t pressure_samples = 0);
 
   /// Appends one stats frame to /timeseries/. The first row fixes the column names and
   /// types; every later row must have exactly those (in any order), else an Error names the
@@ -122,6 +124,11 @@ class ResultsWriter {
   /// must be the same on later ones.
   Status append_distribution(std::string_view name, std::span<const double> bin_edges,
                              std::span<const std::int64_t> counts);
+
+  /// Appends ΔP samples to /pressure_signal/: `time` [s] and `pressure_drop` [Pa], one value
+  /// of each per sample.
+  Status append_pressure_samples(std::span<const double> time,
+                                 std::span<const double> pressure_drop);
 
   /// Appends one frame of vertical profile `name` (e.g. voidage) to /profiles/NAME
   /// (frames × nz). `z` [m], the cell centres, is written once as /profiles/z and must be the
@@ -154,7 +161,7 @@ class ResultsWriter {
   Error error(std::string_view path, std::string_view message) const;
   Status check_open() const;
   Status check_timeseries_row(const TimeseriesRow& row) const;
-  Status reload(std::int64_t frames, std::int64_t snapshots);
+  Status reload(std::int64_t frames, std::int64_t snapshots, std::int64_t pressure_samples);
   Status write_xdmf() const;
   Result<XdmfGasGrid> write_gas_fields(const std::string& group, const gas::GasField& gas);
 

@@ -195,6 +195,9 @@ struct OutputParams {
   double checkpoint_interval = 0.1;  ///< [s] between checkpoints; 0: only at the end
   int agglomerate_size_bins = 20;    ///< size histogram: 1 … N−1 and ≥ N
   int log_bins = 40;                 ///< bins of the log-spaced distributions
+  /// [s] between ΔP samples (/pressure_signal/, a plant's transducer), rounded to whole CFD
+  /// steps; 0: none.
+  double pressure_sample_interval = 0.005;
 };
 
 /// Where the initial state comes from: a fresh insertion, or an earlier run's checkpoint.

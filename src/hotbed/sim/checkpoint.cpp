@@ -214,6 +214,7 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.set_attribute("/", "step", state.step), f.set_attribute("/", "time", state.time),
           f.set_attribute("/", "frames_written", state.frames_written),
           f.set_attribute("/", "snapshots_written", state.snapshots_written),
+          f.set_attribute("/", "pressure_samples_written", state.pressure_samples_written),
           f.set_attribute("/", "merge_energy_loss", state.merge_energy_loss),
           f.set_attribute("/", "sintered_pairs", state.sintered_pairs),
           f.set_attribute("/", "alarm_armed", static_cast<std::int64_t>(state.alarm_armed)),
@@ -289,6 +290,12 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
   state.time = *time;
   state.frames_written = *frames;
   state.snapshots_written = *snapshots;
+  // Checkpoints of a version without the ΔP samples have none written.
+  if (f.has_attribute("/", "pressure_samples_written")) {
+    auto samples = f.read_attribute<std::int64_t>("/", "pressure_samples_written");
+    if (!samples.ok()) return samples.error();
+    state.pressure_samples_written = *samples;
+  }
   state.merge_energy_loss = *merge_loss;
   state.sintered_pairs = *sintered;
   auto armed = f.read_attribute<std::int64_t>("/", "alarm_armed");

@@ -45,12 +45,16 @@ struct Schedule {
   std::int64_t stats_every = 0;
   std::int64_t snapshot_every = 0;
   std::int64_t checkpoint_every = 0;
-  std::int64_t cfd_every = 0;  ///< DEM sub-steps per CFD step
+  std::int64_t cfd_every = 0;       ///< DEM sub-steps per CFD step
+  std::int64_t pressure_every = 0;  ///< CFD steps per ΔP sample; 0: none
 
   static Schedule of(const params::CaseParams& p) {
     const double dt = p.numerics.dem_time_step;
     Schedule s;
     s.cfd_every = std::max<std::int64_t>(1, std::llround(p.numerics.cfd_time_step / dt));
+    if (p.output.pressure_sample_interval > 0.0)
+      s.pressure_every = std::max<std::int64_t>(
+          1, std::llround(p.output.pressure_sample_interval / p.numerics.cfd_time_step));
     s.settle_steps = p.settling.enabled ? std::llround(p.settling.duration / dt) : 0;
     s.bridge_steps = s.settle_steps + std::llround(p.bridges.start_delay / dt);
     s.total_steps = s.settle_steps + std::llround(p.numerics.duration / dt);
@@ -105,6 +109,8 @@ class Runner {
   /// Bodies present at the start keep no rotation in the translation-only model.
   void freeze_bodies();
   Status emit_frame();
+  /// Writes the ΔP samples taken since the last call to results.h5.
+  Status flush_pressure_samples();
   Status write_snapshot();
   Status checkpoint();
   Status finish(RunStatus status);
@@ -147,6 +153,7 @@ class Runner {
   double output_seconds_ = 0.0;  ///< in statistics frames, snapshots and checkpoints
   std::int64_t start_step_ = 0;
   std::int64_t last_frame_step_ = -1;
+  std::vector<double> pressure_times_, pressure_drops_;  ///< ΔP samples not yet written
 };
 
 Status Runner::start_fresh() {
@@ -181,8 +188,9 @@ Status Runner::start_from_checkpoint() {
     observer_.on_log("checkpoint written with " + std::to_string(info->threads) +
                      " threads, continuing with " + std::to_string(threads_) +
                      ": results will differ in round-off from an uninterrupted run");
-  auto writer = io::ResultsWriter::resume(options_.output_dir, state_.frames_written,
-                                          state_.snapshots_written);
+  auto writer =
+      io::ResultsWriter::resume(options_.output_dir, state_.frames_written,
+                                state_.snapshots_written, state_.pressure_samples_written);
   if (!writer.ok()) return writer.error();
   results_.emplace(std::move(*writer));
   last_frame_step_ = state_.step;
@@ -305,6 +313,7 @@ Status Runner::emit_frame() {
   }
   add_distributions(f, cohesion);
   add_profiles(f);
+  if (Status s = flush_pressure_samples(); !s.ok()) return s;
   if (Status s = write_frame(f); !s.ok()) return s;
   ++state_.frames_written;
   last_frame_step_ = state_.step;
@@ -423,6 +432,12 @@ Status Runner::advance() {
     if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps, since_gas_on);
         !s.ok())
       return s;
+    const std::int64_t gas_steps = (state_.step - schedule_.settle_steps) / schedule_.cfd_every;
+    if (schedule_.pressure_every > 0 && gas_steps % schedule_.pressure_every == 0) {
+      // The field the step made is that of the step's end.
+      pressure_times_.push_back(state_.time + p_.numerics.cfd_time_step);
+      pressure_drops_.push_back(gas_->pressure_drop(state_));
+    }
   }
   // Settling only prepares the packing: bridges grow from its end (or later, by the case).
   const bool bridging = state_.step >= schedule_.bridge_steps;
@@ -453,7 +468,19 @@ Status Runner::write_snapshot() {
   return {};
 }
 
+Status Runner::flush_pressure_samples() {
+  if (pressure_times_.empty()) return {};
+  if (Status s = results_->append_pressure_samples(pressure_times_, pressure_drops_); !s.ok())
+    return s;
+  state_.pressure_samples_written += static_cast<std::int64_t>(pressure_times_.size());
+  pressure_times_.clear();
+  pressure_drops_.clear();
+  return {};
+}
+
 Status Runner::checkpoint() {
+  // The checkpoint counts the samples in results.h5: all that were taken.
+  if (Status s = flush_pressure_samples(); !s.ok()) return s;
   if (gas_ && gas_->has_energy()) state_.energy_ledger = gas_->ledger();
   return write_checkpoint(options_.output_dir / kCheckpointName, state_,
                           CheckpointInfo{options_.case_json, threads_});

@@ -23,14 +23,15 @@ struct SimulationState {
   particles::ParticleStore particles;
   bodies::BodyStore bodies;
   neighbor::VerletList neighbors;
-  contact::PairHistory pairs;          ///< aligned with neighbors' entries
-  contact::WallHistory walls;          ///< per wall slot and sphere
-  std::int64_t step = 0;               ///< DEM steps done
-  double time = 0.0;                   ///< simulated time [s] = step · Δt
-  std::int64_t frames_written = 0;     ///< stats frames in results.h5
-  std::int64_t snapshots_written = 0;  ///< snapshots in results.h5
-  double merge_energy_loss = 0.0;      ///< kinetic energy lost in merges so far [J]
-  std::int64_t sintered_pairs = 0;     ///< pairs whose bridge merged their bodies so far
+  contact::PairHistory pairs;                 ///< aligned with neighbors' entries
+  contact::WallHistory walls;                 ///< per wall slot and sphere
+  std::int64_t step = 0;                      ///< DEM steps done
+  double time = 0.0;                          ///< simulated time [s] = step · Δt
+  std::int64_t frames_written = 0;            ///< stats frames in results.h5
+  std::int64_t snapshots_written = 0;         ///< snapshots in results.h5
+  std::int64_t pressure_samples_written = 0;  ///< ΔP samples in results.h5 /pressure_signal/
+  double merge_energy_loss = 0.0;             ///< kinetic energy lost in merges so far [J]
+  std::int64_t sintered_pairs = 0;            ///< pairs whose bridge merged their bodies so far
   bool alarm_armed = true;  ///< the next rise of the defluidization index raises an alarm
   stats::PressureWindow pressure_window;  ///< ΔP/(W/A) of the last frames with gas flowing
   /// Since the last stats frame: durations of the sphere–sphere contacts that ended [s], and
