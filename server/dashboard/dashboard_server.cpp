@@ -111,10 +111,7 @@ std::variant<std::string, HttpResponse> DashboardServer::check_token(const HttpR
                  request.peer, request.path, retry);
     return json_error(429, "too many wrong tokens from this address; retry later", retry);
   }
-  if (auto who = auth_.identify("Bearer " + token); who && !token.empty()) {
-    backoff_.succeeded(request.peer);
-    return *who;
-  }
+  if (auto who = auth_.identify("Bearer " + token); who && !token.empty()) return *who;
   const auto shut = backoff_.failed(request.peer, now);
   metrics_.login_refused("unknown_token");
   spdlog::warn("event=login_refused reason=unknown_token peer={} path={} shut_out_s={}",
@@ -124,8 +121,10 @@ std::variant<std::string, HttpResponse> DashboardServer::check_token(const HttpR
 
 std::variant<Viewer, HttpResponse> DashboardServer::viewer(const HttpRequest& request) {
   if (!auth_.requires_tokens()) return Viewer{std::string(kLocalIdentity)};
-  if (request.has_header("authorization")) {
-    auto checked = check_token(request, bearer_token(request.header("authorization")), false);
+  // Only a bearer token is checked: another scheme (a proxy's Basic credentials) is not ours
+  // to judge, and the session cookie decides.
+  if (const std::string token = bearer_token(request.header("authorization")); !token.empty()) {
+    auto checked = check_token(request, token, false);
     if (auto* refusal = std::get_if<HttpResponse>(&checked)) return std::move(*refusal);
     return Viewer{std::get<std::string>(checked)};
   }
@@ -161,7 +160,8 @@ HttpReply DashboardServer::route(HttpRequest& request) {
     }
     return reply(json_error(404, "no such page"));
   }
-  if (request.method != "GET") return reply(json_error(405, "GET or POST only"));
+  if (request.method != "GET" && request.method != "HEAD")
+    return reply(json_error(405, "GET, HEAD or POST only"));
 
   if (request.path == "/") {
     const WebAsset* index = find_web_asset("/index.html");
@@ -201,7 +201,10 @@ HttpReply DashboardServer::route(HttpRequest& request) {
     if (!job) return reply(json_error(404, "no such job"));
     return json_reply(job_json(*job, hub_));
   }
-  if (matches(kEvents, request)) return events(viewer, request.matches[1], request);
+  if (matches(kEvents, request)) {
+    if (request.method == "HEAD") return reply(json_error(405, "an event stream has no HEAD"));
+    return events(viewer, request.matches[1], request);
+  }
   return reply(json_error(404, "no such page"));
 }
 

@@ -59,7 +59,10 @@ struct HttpListener::Connection {
   bool close_after_write = false;
   /// kReading: when the request must be whole; otherwise: when unsent bytes must have gone.
   Clock::time_point deadline = Clock::time_point::max();
-  bool watching_out = false;  ///< EPOLLOUT is asked for
+  bool watching_out = false;   ///< EPOLLOUT is asked for
+  bool peer_closed = false;    ///< the client closed its side: answer what it asked, then close
+  bool continue_sent = false;  ///< "100 Continue" answered to this request's Expect
+  bool head_request = false;   ///< the request being answered is a HEAD: no body
   // An event stream's.
   std::shared_ptr<StreamSource> stream;
   std::function<void()> on_close;
@@ -179,7 +182,11 @@ void HttpListener::loop() {
       const auto it = connections_.find(tag);
       if (it == connections_.end()) continue;
       Connection& c = *it->second;
-      if (events[i].events & (EPOLLIN | EPOLLHUP | EPOLLERR)) {
+      if (events[i].events & (EPOLLHUP | EPOLLERR)) {  // both ways closed: nobody to answer
+        close(tag);
+        continue;
+      }
+      if (events[i].events & EPOLLIN) {
         on_readable(c, now);
         if (!connections_.count(tag)) continue;
       }
@@ -201,7 +208,16 @@ void HttpListener::accept_all(Clock::time_point now) {
     socklen_t length = sizeof addr;
     const int fd = accept4(listen_fd_, reinterpret_cast<sockaddr*>(&addr), &length,
                            SOCK_NONBLOCK | SOCK_CLOEXEC);
-    if (fd < 0) return;  // EAGAIN, or out of descriptors: the rest wait in the backlog
+    if (fd < 0) {
+      // Out of descriptors: the listening socket stays readable, so stop asking for a while
+      // (the rest wait in the backlog) instead of spinning.
+      if (errno == EMFILE || errno == ENFILE) {
+        epoll_ctl(epoll_fd_, EPOLL_CTL_DEL, listen_fd_, nullptr);
+        accept_paused_until_ = now + std::chrono::milliseconds(200);
+        if (refused_) refused_("out_of_descriptors");
+      }
+      return;
+    }
     if (other_.load() >= limits_.max_other_connections) {
       // Told at once, never left hanging; the socket buffer takes this small answer whole.
       const std::string busy = serialize_response(
@@ -240,7 +256,17 @@ void HttpListener::on_readable(Connection& c, Clock::time_point now) {
       if (c.in.size() > kMaxHeadBytes + kMaxBodyBytes + 4) return close(c.id);
       continue;
     }
-    if (got == 0) return close(c.id);  // the client closed (a page left)
+    if (got == 0) {
+      // A page that left, or a client that half-closed after its request: the latter is
+      // still answered. EPOLLIN is dropped either way (a closed side stays readable).
+      if (c.phase == Connection::Phase::kStreaming ||
+          c.phase == Connection::Phase::kReading &&
+              parse_request(c.in).outcome != RequestParse::Outcome::kComplete)
+        return close(c.id);
+      c.peer_closed = true;
+      watch(c);
+      break;
+    }
     if (errno == EAGAIN || errno == EWOULDBLOCK) break;
     if (errno == EINTR) continue;
     return close(c.id);
@@ -250,7 +276,15 @@ void HttpListener::on_readable(Connection& c, Clock::time_point now) {
 
 void HttpListener::try_request(Connection& c, Clock::time_point now) {
   RequestParse parse = parse_request(c.in);
-  if (parse.outcome == RequestParse::Outcome::kIncomplete) return;
+  if (parse.outcome == RequestParse::Outcome::kIncomplete) {
+    if (parse.expects_continue && !c.continue_sent) {  // the client waits for leave to send
+      c.continue_sent = true;
+      c.out += "HTTP/1.1 100 Continue\r\n\r\n";
+      flush(c, now);
+    }
+    return;
+  }
+  c.continue_sent = false;
   if (parse.outcome == RequestParse::Outcome::kBad) {
     c.in.clear();
     on_reply(c, HttpReply{error_response(parse.status, parse.reason), nullptr, nullptr}, false,
@@ -262,6 +296,7 @@ void HttpListener::try_request(Connection& c, Clock::time_point now) {
   c.deadline = Clock::time_point::max();
   HttpRequest request = std::move(parse.request);
   request.peer = c.peer;
+  c.head_request = request.method == "HEAD";
   const std::uint64_t id = c.id;
   submit(true, [this, id, request = std::move(request)]() mutable {
     Completion done;
@@ -278,8 +313,9 @@ void HttpListener::try_request(Connection& c, Clock::time_point now) {
 
 void HttpListener::on_reply(Connection& c, HttpReply reply, bool keep_alive,
                             Clock::time_point now) {
+  keep_alive = keep_alive && !c.peer_closed;
   if (!reply.stream) {
-    c.out += serialize_response(reply.response, keep_alive);
+    c.out += serialize_response(reply.response, keep_alive, c.head_request);
     c.close_after_write = !keep_alive;
     c.phase = Connection::Phase::kWriting;
     flush(c, now);
@@ -334,8 +370,14 @@ bool HttpListener::flush(Connection& c, Clock::time_point now) {
     c.out.clear();
     c.out_sent = 0;
   }
-  if (c.phase != Connection::Phase::kReading && (c.out_sent != before || drained))
-    c.deadline = drained ? Clock::time_point::max() : now + limits_.write_timeout;
+  // Bytes waiting: the reader has write_timeout from the last progress (or from now, if none
+  // went) to take them.
+  if (c.phase != Connection::Phase::kReading) {
+    if (drained)
+      c.deadline = Clock::time_point::max();
+    else if (c.out_sent != before || c.deadline == Clock::time_point::max())
+      c.deadline = now + limits_.write_timeout;
+  }
   if (drained != !c.watching_out) {
     c.watching_out = !drained;
     watch(c);
@@ -376,6 +418,13 @@ void HttpListener::maybe_poll(Connection& c, Clock::time_point now) {
 }
 
 void HttpListener::sweep(Clock::time_point now) {
+  if (accept_paused_until_ && now >= *accept_paused_until_) {
+    accept_paused_until_.reset();
+    epoll_event e{};
+    e.events = EPOLLIN;
+    e.data.u64 = kListenTag;
+    epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, listen_fd_, &e);
+  }
   std::vector<std::pair<std::uint64_t, const char*>> expired;
   for (auto& [id, c] : connections_) {
     if (now >= c->deadline)
@@ -422,7 +471,7 @@ void HttpListener::take_inbox(Clock::time_point now) {
 
 void HttpListener::watch(Connection& c) {
   epoll_event e{};
-  e.events = EPOLLIN | (c.watching_out ? EPOLLOUT : 0u);
+  e.events = (c.peer_closed ? 0u : EPOLLIN) | (c.watching_out ? EPOLLOUT : 0u);
   e.data.u64 = c.id;
   epoll_ctl(epoll_fd_, EPOLL_CTL_MOD, c.fd, &e);
 }
@@ -435,6 +484,7 @@ void HttpListener::close(std::uint64_t id) {
   epoll_ctl(epoll_fd_, EPOLL_CTL_DEL, c->fd, nullptr);
   ::close(c->fd);
   if (c->stream) {
+    c->stream->on_news(nullptr);  // a poll still queued may keep the source alive a while
     --streams_;
     if (c->on_close) c->on_close();
   } else {

@@ -57,7 +57,8 @@ class HttpListener {
  public:
   using Handler = std::function<HttpReply(HttpRequest&)>;
   /// Called (on the loop thread) for each connection the limits close or refuse:
-  /// "connections_full", "request_timeout", "slow_reader".
+  /// "connections_full", "request_timeout", "slow_reader"; "out_of_descriptors" when accepting
+  /// pauses for want of them.
   using RefusalHook = std::function<void(std::string_view reason)>;
 
   HttpListener(HttpLimits limits, Handler handler, RefusalHook refused);
@@ -118,6 +119,8 @@ class HttpListener {
   std::unordered_map<std::uint64_t, std::unique_ptr<Connection>> connections_;
   std::uint64_t next_id_ = 2;  // 0: the listening socket, 1: the wake eventfd
   std::chrono::steady_clock::time_point last_sweep_;
+  /// Out of descriptors: accepting resumes then.
+  std::optional<std::chrono::steady_clock::time_point> accept_paused_until_;
   std::atomic<int> streams_{0};
   std::atomic<int> other_{0};
 

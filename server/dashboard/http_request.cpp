@@ -89,7 +89,10 @@ std::map<std::string, std::string> parse_query(std::string_view query) {
   return params;
 }
 
-RequestParse parse_request(std::string_view buffer) {
+RequestParse parse_request(std::string_view whole) {
+  std::string_view buffer = whole;
+  while (buffer.starts_with("\r\n")) buffer.remove_prefix(2);
+  const std::size_t skipped = whole.size() - buffer.size();
   const std::size_t head_end = buffer.find("\r\n\r\n");
   if (head_end == std::string_view::npos) {
     if (buffer.size() > kMaxHeadBytes) return bad(431, "request head over 16 KiB");
@@ -122,7 +125,12 @@ RequestParse parse_request(std::string_view buffer) {
     head = end == std::string_view::npos ? std::string_view{} : head.substr(end + 2);
     const std::size_t colon = field.find(':');
     if (colon == std::string_view::npos || colon == 0) return bad(400, "malformed header line");
-    r.headers[lower(trim(field.substr(0, colon)))] = std::string(trim(field.substr(colon + 1)));
+    const std::string name = lower(trim(field.substr(0, colon)));
+    const std::string value(trim(field.substr(colon + 1)));
+    // Two lengths that differ would let a proxy and this server read different requests.
+    if (name == "content-length" && r.has_header(name) && r.header(name) != value)
+      return bad(400, "Content-Length given twice, differently");
+    r.headers[name] = value;
   }
 
   const std::string connection = lower(r.header("connection"));
@@ -137,10 +145,14 @@ RequestParse parse_request(std::string_view buffer) {
     if (length > kMaxBodyBytes) return bad(413, "request body over 64 KiB");
   }
   const std::size_t body_start = head_end + 4;
-  if (buffer.size() < body_start + length) return {};
+  if (buffer.size() < body_start + length) {
+    RequestParse waiting;
+    waiting.expects_continue = lower(r.header("expect")) == "100-continue";
+    return waiting;
+  }
   r.body = std::string(buffer.substr(body_start, length));
   p.outcome = RequestParse::Outcome::kComplete;
-  p.consumed = body_start + length;
+  p.consumed = skipped + body_start + length;
   return p;
 }
 

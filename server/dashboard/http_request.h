@@ -36,13 +36,16 @@ struct RequestParse {
   HttpRequest request;       ///< when kComplete
   std::size_t consumed = 0;  ///< bytes of the buffer the request took, when kComplete
   int status = 0;            ///< when kBad: 400, 411, 413, 431 or 505
-  std::string reason;        ///< when kBad: what was wrong, for the error body
+  /// kIncomplete: the head is whole, asks "Expect: 100-continue", and its body is to come.
+  bool expects_continue = false;
+  std::string reason;  ///< when kBad: what was wrong, for the error body
 };
 
 inline constexpr std::size_t kMaxHeadBytes = 16 * 1024;
 inline constexpr std::size_t kMaxBodyBytes = 64 * 1024;
 
 /// Reads one request from the start of `buffer` (which may hold less, or more: pipelining).
+/// Empty lines before the request line are skipped (RFC 9112 §2.2).
 RequestParse parse_request(std::string_view buffer);
 
 /// "%41b+c" → "Ab c" (a '+' is a space only where `plus_is_space`, as in queries and forms).

@@ -65,11 +65,11 @@ std::string_view reason_phrase(int status) {
   }
 }
 
-std::string serialize_response(const HttpResponse& response, bool keep_alive) {
+std::string serialize_response(const HttpResponse& response, bool keep_alive, bool head_only) {
   std::string out = status_line_and_headers(response);
   out += "Content-Length: " + std::to_string(response.body.size()) + "\r\n";
   out += keep_alive ? "Connection: keep-alive\r\n\r\n" : "Connection: close\r\n\r\n";
-  return out + response.body;
+  return head_only ? out : out + response.body;
 }
 
 std::string serialize_stream_head(const HttpResponse& response) {

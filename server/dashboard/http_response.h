@@ -23,8 +23,10 @@ struct HttpResponse {
 /// "OK", "Not Found", … ("" for a code it does not know).
 std::string_view reason_phrase(int status);
 
-/// The whole response; "Connection: close" unless `keep_alive`.
-std::string serialize_response(const HttpResponse& response, bool keep_alive);
+/// The whole response; "Connection: close" unless `keep_alive`; the head alone (its
+/// Content-Length still the body's) for a HEAD request.
+std::string serialize_response(const HttpResponse& response, bool keep_alive,
+                               bool head_only = false);
 
 /// The head of a chunked response with `response`'s status, type and headers (its body unused).
 std::string serialize_stream_head(const HttpResponse& response);

@@ -34,18 +34,21 @@ JobEventStream::JobEventStream(JobStore& store, StreamHub& hub, std::string job_
   hub_token_ = hub_.subscribe(job_id_, listener());
 }
 
-JobEventStream::~JobEventStream() { hub_.unsubscribe(job_id_, hub_token_); }
+JobEventStream::~JobEventStream() {
+  on_news(nullptr);
+  hub_.unsubscribe(job_id_, hub_token_);
+}
 
 StreamHub::Listener JobEventStream::listener() {
-  return [this](std::int64_t, bool) {
-    std::lock_guard lock(news_mutex_);
-    if (news_) news_();
+  return [relay = relay_](std::int64_t, bool) {
+    std::lock_guard lock(relay->mutex);
+    if (relay->news) relay->news();
   };
 }
 
 void JobEventStream::on_news(std::function<void()> news) {
-  std::lock_guard lock(news_mutex_);
-  news_ = std::move(news);
+  std::lock_guard lock(relay_->mutex);
+  relay_->news = std::move(news);
 }
 
 std::optional<std::string> JobEventStream::read_events() {

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -61,8 +62,14 @@ class JobEventStream : public StreamSource {
   std::chrono::steady_clock::time_point last_sent_;
   std::optional<std::chrono::steady_clock::time_point> terminal_seen_;
 
-  std::mutex news_mutex_;
-  std::function<void()> news_;
+  // Where the hub's listener passes news on. Shared with the listener, so that a hub thread
+  // that copied the listener just before this stream went away still finds it alive; the
+  // destructor empties it first.
+  struct NewsRelay {
+    std::mutex mutex;
+    std::function<void()> news;
+  };
+  std::shared_ptr<NewsRelay> relay_ = std::make_shared<NewsRelay>();
 };
 
 /// One SSE message: "id: …\nevent: …\ndata: …\n\n" (data on one line).

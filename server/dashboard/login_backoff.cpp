@@ -15,8 +15,9 @@ LoginBackoff::Clock::duration LoginBackoff::shut_out_for(const std::string& addr
 LoginBackoff::Clock::duration LoginBackoff::failed(const std::string& address,
                                                    Clock::time_point now) {
   std::lock_guard lock(mutex_);
-  if (records_.size() > 4096) forget_old(now);
+  if (records_.size() > 4096 && now - last_forget_ >= std::chrono::minutes(1)) forget_old(now);
   Record& r = records_[address];
+  if (r.failures > 0 && now - r.last_failure >= kForgetAfter) r = Record{};  // long quiet
   ++r.failures;
   r.last_failure = now;
   const int beyond = r.failures - kFreeFailures;
@@ -28,12 +29,8 @@ LoginBackoff::Clock::duration LoginBackoff::failed(const std::string& address,
   return wait;
 }
 
-void LoginBackoff::succeeded(const std::string& address) {
-  std::lock_guard lock(mutex_);
-  records_.erase(address);
-}
-
 void LoginBackoff::forget_old(Clock::time_point now) {
+  last_forget_ = now;
   std::erase_if(records_, [&](const auto& entry) {
     return now >= entry.second.shut_until && now - entry.second.last_failure >= kForgetAfter;
   });

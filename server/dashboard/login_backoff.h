@@ -4,9 +4,10 @@
 // shuts that address out for kFirstWait · 2^(n−1), at most kLongestWait, during which every
 // attempt from it — a right token too — is answered 429 with Retry-After and its token is not
 // even looked at. Guessing a 32-character token is hopeless at that pace (a 1-s start doubles
-// past five minutes within ten tries). A right token from the address forgets its failures;
-// another address is never affected. An address is forgotten kForgetAfter after its last
-// failure. Thread-safe.
+// past five minutes within ten tries). A right token does not clear the count (else anyone
+// holding one token could guess at others' without end, five at a time); an address is
+// forgotten kForgetAfter after its last failure. Another address is never affected.
+// Thread-safe.
 
 #include <chrono>
 #include <map>
@@ -27,8 +28,6 @@ class LoginBackoff {
   Clock::duration shut_out_for(const std::string& address, Clock::time_point now);
   /// A wrong token from `address`; returns how long it is now shut out (0 while free).
   Clock::duration failed(const std::string& address, Clock::time_point now);
-  /// A right token from `address`.
-  void succeeded(const std::string& address);
 
  private:
   struct Record {
@@ -40,6 +39,7 @@ class LoginBackoff {
 
   std::mutex mutex_;
   std::map<std::string, Record> records_;
+  Clock::time_point last_forget_{};
 };
 
 /// Whole seconds for a Retry-After header: `wait` rounded up, at least 1.

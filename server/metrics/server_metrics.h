@@ -60,7 +60,8 @@ class ServerMetrics {
     dashboard_connections_ = std::move(count);
   }
   /// The dashboard's limits refused or closed a connection: streams_full,
-  /// identity_streams_full, connections_full, request_timeout, slow_reader.
+  /// identity_streams_full, connections_full, request_timeout, slow_reader,
+  /// out_of_descriptors.
   void dashboard_refused(const std::string& reason);
   /// A dashboard login or bearer token was refused: unknown_token, backoff.
   void login_refused(const std::string& reason);

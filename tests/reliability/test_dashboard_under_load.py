@@ -329,6 +329,54 @@ class DashboardUnderLoad(unittest.TestCase):
             self.metric("hotbed_dashboard_refused_total", '{reason="request_timeout"}'), 5)
         self.assertEqual(self.metric("hotbed_dashboard_streams"), 40)
 
+    def test_clients_that_half_close_send_head_or_expect_continue_are_answered(self):
+        self.start()
+
+        def exchange(data, half_close=False, timeout_s=3.0):
+            sock = socket.create_connection(("127.0.0.1", self.port), timeout=timeout_s)
+            sock.sendall(data)
+            if half_close:
+                sock.shutdown(socket.SHUT_WR)
+            received = b""
+            try:
+                while True:
+                    chunk = sock.recv(65536)
+                    if not chunk:
+                        break
+                    received += chunk
+            except socket.timeout:
+                pass
+            sock.close()
+            return received
+
+        auth = f"Authorization: Bearer {token('alice')}\r\n".encode()
+        answer = exchange(b"GET /api/me HTTP/1.1\r\n" + auth + b"\r\n", half_close=True)
+        self.assertTrue(answer.startswith(b"HTTP/1.1 200"), answer[:200])
+        self.assertIn(b'"identity": "alice"', answer)
+
+        answer = exchange(b"HEAD / HTTP/1.1\r\nConnection: close\r\n\r\n")
+        head, _, body = answer.partition(b"\r\n\r\n")
+        self.assertTrue(head.startswith(b"HTTP/1.1 200"), answer[:200])
+        self.assertIn(b"Content-Length:", head)
+        self.assertEqual(body, b"")
+
+        sock = socket.create_connection(("127.0.0.1", self.port), timeout=3)
+        body = ('{"token": "%s"}' % token("alice")).encode()
+        sock.sendall(b"POST /api/login HTTP/1.1\r\nExpect: 100-continue\r\nConnection: close\r\n"
+                     b"Content-Length: " + str(len(body)).encode() + b"\r\n\r\n")
+        self.assertTrue(sock.recv(4096).startswith(b"HTTP/1.1 100 Continue"))
+        sock.sendall(body)
+        self.assertTrue(sock.recv(4096).startswith(b"HTTP/1.1 200"))
+        sock.close()
+
+        # A proxy's Basic credentials are not a wrong token: never shut out for them.
+        for n in range(8):
+            conn = http.client.HTTPConnection("127.0.0.1", self.port, timeout=3)
+            conn.request("GET", "/api/jobs", headers={"Authorization": "Basic dXNlcjpwYXNz"})
+            self.assertEqual(conn.getresponse().status, 401, f"Basic credentials {n + 1}")
+            conn.close()
+        self.assertEqual(self.get("/api/jobs")[0], 200)
+
     def test_wrong_tokens_back_off_per_client_address(self):
         self.start()
 

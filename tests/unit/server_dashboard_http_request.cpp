@@ -54,6 +54,30 @@ TEST(HttpRequest, RefusesWhatTheDashboardDoesNotServe) {
   EXPECT_EQ(parse_request("GET / HTTP/1.1\r\nno colon\r\n\r\n").status, 400);
 }
 
+TEST(HttpRequest, SkipsEmptyLinesBeforeARequestAndAsksForTheBodyWhenTold) {
+  const std::string wire = "\r\n\r\nGET /metrics HTTP/1.1\r\n\r\n";
+  const RequestParse after_crlf = parse_request(wire);
+  ASSERT_EQ(after_crlf.outcome, Outcome::kComplete);
+  EXPECT_EQ(after_crlf.consumed, wire.size());
+  EXPECT_EQ(after_crlf.request.path, "/metrics");
+
+  const std::string head =
+      "POST /api/login HTTP/1.1\r\nExpect: 100-Continue\r\nContent-Length: 5\r\n\r\n";
+  const RequestParse waiting = parse_request(head);
+  EXPECT_EQ(waiting.outcome, Outcome::kIncomplete);
+  EXPECT_TRUE(waiting.expects_continue);
+  EXPECT_FALSE(parse_request(head.substr(0, 20)).expects_continue);  // head not whole yet
+  EXPECT_EQ(parse_request(head + "abcde").outcome, Outcome::kComplete);
+
+  // Two different lengths: refused, as a proxy might have read the other one.
+  EXPECT_EQ(
+      parse_request("POST / HTTP/1.1\r\nContent-Length: 1\r\nContent-Length: 2\r\n\r\nab").status,
+      400);
+  EXPECT_EQ(
+      parse_request("POST / HTTP/1.1\r\nContent-Length: 2\r\nContent-Length: 2\r\n\r\nab").outcome,
+      Outcome::kComplete);
+}
+
 TEST(HttpRequest, DecodesPercentsAndPlusesWhereTheyMeanSomething) {
   EXPECT_EQ(percent_decode("a%20b+c%2", true), "a b c%2");
   EXPECT_EQ(percent_decode("a+b", false), "a+b");

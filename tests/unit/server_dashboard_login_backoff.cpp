@@ -27,9 +27,10 @@ TEST(LoginBackoff, ShutsAnAddressOutForDoublingIntervalsAfterTheFreeFailures) {
   for (int n = 0; n < 20; ++n) backoff.failed("10.0.0.1", t0 + 10s);
   EXPECT_EQ(backoff.shut_out_for("10.0.0.1", t0 + 10s), LoginBackoff::kLongestWait);
 
-  backoff.succeeded("10.0.0.1");  // a right token forgets the failures
-  EXPECT_EQ(backoff.shut_out_for("10.0.0.1", t0 + 10s), 0s);
-  EXPECT_EQ(backoff.failed("10.0.0.1", t0 + 10s), 0s);
+  // An hour without a wrong token forgets them; a right token meanwhile does not.
+  const auto later = t0 + 10s + LoginBackoff::kForgetAfter;
+  EXPECT_EQ(backoff.shut_out_for("10.0.0.1", later), 0s);
+  EXPECT_EQ(backoff.failed("10.0.0.1", later), 0s);
 }
 
 TEST(LoginBackoff, RetryAfterRoundsUp) {
