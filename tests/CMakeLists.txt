@@ -158,6 +158,13 @@ set_tests_properties(unit.study_report PROPERTIES
   LABELS unit TIMEOUT 120
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python")
 
+# The pressure-signal detector (python3 -m hotbed.pressure_detector) on synthetic signals.
+add_test(NAME unit.pressure_detector
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_pressure_detector.py)
+set_tests_properties(unit.pressure_detector PROPERTIES
+  LABELS unit TIMEOUT 60
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python")
+
 # The README's install lines for the Python package, run as written (a few seconds).
 add_test(NAME unit.python_install_as_documented
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/python_install_as_documented.sh ${PROJECT_SOURCE_DIR})
