@@ -3,7 +3,11 @@
 at several steps, several seeds each, compared by their window means from gas-on.
 
 usage: step_convergence.py --run DT=DIR [--run DT=DIR ...] -o OUT_DIR [--window 1.5:2.0]
-                           [--reference 5e-7] [--floor 0.10] [--name NAME]
+                           [--reference 5e-7] [--floor 0.10] [--name NAME] [--previous CSV]
+
+--previous takes the rows of an earlier table's CSV (same window) as runs too, so that a table
+grows as its runs finish without keeping the earlier results files; a --run of the same run
+folder name replaces its row.
 
 For each step: the mean, smallest and largest over its seeds of the agglomerates and the spheres
 in agglomerates averaged over the window (seconds from gas-on). A step is converged when its
@@ -39,7 +43,9 @@ def window_means(path, start, end):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--run", action="append", required=True, help="DT=DIR")
+    parser.add_argument("--run", action="append", default=[], help="DT=DIR")
+    parser.add_argument("--previous", action="append", default=[],
+                        help="an earlier table's CSV whose rows count as runs")
     parser.add_argument("-o", "--output", required=True)
     parser.add_argument("--window", default="1.5:2.0", help="FROM:TO seconds after gas-on")
     parser.add_argument("--reference", default="5e-7", help="the step the others are judged by")
@@ -49,11 +55,22 @@ def main(argv=None):
     start, end = (float(x) for x in args.window.split(":"))
     by_step = defaultdict(list)
     rows = []
+    given = {os.path.basename(os.path.normpath(item.split("=", 1)[1])) for item in args.run}
+    for table in args.previous:
+        with open(table, newline="") as f:
+            for row in csv.DictReader(f):
+                if os.path.basename(os.path.normpath(row["run"])) in given:
+                    continue
+                means = {n: float(row[n]) for n, _ in QUANTITIES}
+                by_step[row["dt_s"]].append(means)
+                rows.append({"dt_s": row["dt_s"], "run": row["run"], **means})
     for item in args.run:
         dt, path = item.split("=", 1)
         means = window_means(path, start, end)
         by_step[dt].append(means)
         rows.append({"dt_s": dt, "run": path, **means})
+    if not rows:
+        raise SystemExit("no runs: give --run DT=DIR or --previous CSV")
     if args.reference not in by_step:
         raise SystemExit(f"--reference {args.reference}: no run at that step")
     os.makedirs(args.output, exist_ok=True)
