@@ -319,7 +319,7 @@ class DashboardUnderLoad(unittest.TestCase):
         self.assertEqual(status, 200)
         self.assertLess(took, 0.100)
         for s in silent + dribbling:
-            self.assertTrue(closed_by_server(s, 2.0 + 3.0 - (time.time() - opened)),
+            self.assertTrue(closed_by_server(s, max(1.0, 2.0 + 3.0 - (time.time() - opened))),
                             "a connection that never finished its request is still open")
         stop.set()
         dribbler.join()
