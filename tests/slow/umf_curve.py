@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The pressure-drop curve of the reference bed (PHYSICS.md §8, §9 item 9; docs/validation.md):
 the settled bed is fluidized with a rising and then a falling superficial velocity, each held
-for --segment seconds, one `hotbed run` continued from the last one's checkpoint per velocity.
+for --segment seconds, one `hotbed run` per velocity, each started from the state the last one
+left (its checkpoint as start state, the gas field with it).
 Writes umf_curve.csv and umf_curve.png to OUT_DIR and prints the measured minimum fluidization
 velocity: where the fixed-bed branch of the falling curve (ΔP = a U + b U², fitted to the
 points below 90 % of the plateau) reaches the plateau: the mean ΔP of the falling branch from
@@ -36,23 +37,30 @@ MU, RHO = 1.85e-5, 0.9213  # Pa s, kg/m³: the case's gas (table viscosity, idea
 
 
 def run_segments(cli, case, out, segment, threads, overrides=()):
-    run_dir = os.path.join(out, "run")
-    checkpoint = os.path.join(run_dir, "checkpoint.h5")
+    """One `hotbed run` per velocity, each in its own folder: the first settles the bed, each
+    later one starts from the state the one before left (spheres and gas,
+    start_state.checkpoint_path; a restart may not change the velocity). Returns the speeds and
+    the segments' results files, in order."""
     speeds = RISING + FALLING
+    results, previous = [], None
     for k, u in enumerate(speeds):
+        run_dir = os.path.join(out, "run", f"segment_{k:02d}")
         command = [cli, "run", case, "-o", run_dir, "--threads", str(threads), "--json",
                    "--set", f"gas.inlet_superficial_velocity_m_per_s={u}",
-                   "--set", f"numerics.duration_s={(k + 1) * segment:.6f}",
+                   "--set", f"numerics.duration_s={segment:.6f}",
                    "--set", "output.snapshot_interval_s=0"]
         for override in overrides:
             command += ["--set", override]
-        if k > 0:
-            command += ["--restart", checkpoint]
+        if previous:
+            command += ["--set", f"start_state.checkpoint_path={previous}",
+                        "--set", "start_state.gas=true", "--set", "settling.enabled=false"]
         done = subprocess.run(command, capture_output=True, text=True)
         if done.returncode != 0:
             sys.exit(f"segment {k} (U = {u} m/s) failed:\n{done.stdout[-2000:]}{done.stderr}")
         print(f"U = {u:.2f} m/s done ({k + 1}/{len(speeds)})", flush=True)
-    return speeds, os.path.join(run_dir, "results.h5")
+        previous = os.path.join(run_dir, "checkpoint.h5")
+        results.append(os.path.join(run_dir, "results.h5"))
+    return speeds, results
 
 
 def ergun_umf(weight_per_area, height, eps):
@@ -78,25 +86,29 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     case = os.path.join(args.source, "cases", "validation", "reference_bed_fluidization.json")
     if args.analyse_only:
-        speeds, results = RISING + FALLING, os.path.join(args.out, "run", "results.h5")
+        speeds = RISING + FALLING
+        results = [os.path.join(args.out, "run", f"segment_{k:02d}", "results.h5")
+                   for k in range(len(speeds))]
     else:
         speeds, results = run_segments(args.cli, case, args.out, args.segment, args.threads,
                                        args.overrides)
 
-    with h5py.File(results) as f:
-        t = f["timeseries/time"][:]
-        dp = f["timeseries/pressure_drop"][:]
-        ratio = f["timeseries/pressure_drop_ratio"][:]
-        height = f["timeseries/bed_height"][:]
-        settle = json.loads(f.attrs["case_json"])["settling"]["duration_s"]
-    weight = float(np.nanmedian(dp / ratio))  # W/A [Pa] of this bed
-    packed = float(height[np.searchsorted(t, settle)])
-    rows = []
-    for k, u in enumerate(speeds):
-        start = settle + k * args.segment
-        window = (t > start + args.segment / 3) & (t <= start + args.segment + 1e-9)
+    rows, weights = [], []
+    for k, (u, path) in enumerate(zip(speeds, results)):
+        with h5py.File(path) as f:
+            t = f["timeseries/time"][:]
+            dp = f["timeseries/pressure_drop"][:]
+            ratio = f["timeseries/pressure_drop_ratio"][:]
+            height = f["timeseries/bed_height"][:]
+            if k == 0:  # the packed bed: the first segment's height at the end of settling
+                settle = json.loads(f.attrs["case_json"])["settling"]["duration_s"]
+                packed = float(height[np.searchsorted(t, settle)])
+        weights.append(np.nanmedian(dp / ratio))
+        # The last two thirds of the segment: the start-up of the new velocity is over.
+        window = t > t[-1] - 2 * args.segment / 3 + 1e-9
         rows.append((u, "rising" if k < len(RISING) else "falling", float(np.mean(dp[window])),
                      float(np.mean(height[window]))))
+    weight = float(np.median(weights))  # W/A [Pa] of this bed
     with open(os.path.join(args.out, "umf_curve.csv"), "w", newline="") as out:
         w = csv.writer(out)
         w.writerow(["superficial_velocity_m_per_s", "branch", "pressure_drop_pa", "bed_height_m"])
