@@ -58,7 +58,8 @@ def run_segments(cli, case, out, segment, threads, overrides=()):
         if done.returncode != 0:
             sys.exit(f"segment {k} (U = {u} m/s) failed:\n{done.stdout[-2000:]}{done.stderr}")
         print(f"U = {u:.2f} m/s done ({k + 1}/{len(speeds)})", flush=True)
-        previous = os.path.join(run_dir, "checkpoint.h5")
+        # Absolute: a relative start state is read from the case file's folder.
+        previous = os.path.abspath(os.path.join(run_dir, "checkpoint.h5"))
         results.append(os.path.join(run_dir, "results.h5"))
     return speeds, results
 
