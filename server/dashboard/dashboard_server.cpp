@@ -23,14 +23,6 @@ constexpr const char* kContentSecurity =
     "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data:; "
     "frame-ancestors 'none'";
 
-HttpResponse json_error(int status, const std::string& message, int retry_after_s = 0) {
-  HttpResponse response;
-  response.status = status;
-  response.set_content("{\"error\": " + json_quote(message) + "}", kJson);
-  if (retry_after_s > 0) response.set_header("Retry-After", std::to_string(retry_after_s));
-  return response;
-}
-
 HttpReply reply(HttpResponse response) { return HttpReply{std::move(response), nullptr, nullptr}; }
 
 HttpReply json_reply(std::string body) {
@@ -109,14 +101,14 @@ std::variant<std::string, HttpResponse> DashboardServer::check_token(const HttpR
     metrics_.login_refused("backoff");
     spdlog::warn("event=login_refused reason=backoff peer={} path={} retry_after_s={}",
                  request.peer, request.path, retry);
-    return json_error(429, "too many wrong tokens from this address; retry later", retry);
+    return json_error_response(429, "too many wrong tokens from this address; retry later", retry);
   }
   if (auto who = auth_.identify("Bearer " + token); who && !token.empty()) return *who;
   const auto shut = backoff_.failed(request.peer, now);
   metrics_.login_refused("unknown_token");
   spdlog::warn("event=login_refused reason=unknown_token peer={} path={} shut_out_s={}",
                request.peer, request.path, shut.count() > 0 ? retry_after_seconds(shut) : 0);
-  return json_error(401, login ? "unknown token" : "log in with your token");
+  return json_error_response(401, login ? "unknown token" : "log in with your token");
 }
 
 std::variant<Viewer, HttpResponse> DashboardServer::viewer(const HttpRequest& request) {
@@ -132,7 +124,7 @@ std::variant<Viewer, HttpResponse> DashboardServer::viewer(const HttpRequest& re
   const std::string session = cookie_value(request.header("cookie"), BrowserSessions::kCookie);
   if (!session.empty())
     if (auto who = sessions_.find(session)) return *who;
-  return json_error(401, "log in with your token");
+  return json_error_response(401, "log in with your token");
 }
 
 HttpReply DashboardServer::handle(HttpRequest& request) {
@@ -158,10 +150,10 @@ HttpReply DashboardServer::route(HttpRequest& request) {
                                                 "=; Path=/; HttpOnly; SameSite=Strict; Max-Age=0");
       return out;
     }
-    return reply(json_error(404, "no such page"));
+    return reply(json_error_response(404, "no such page"));
   }
   if (request.method != "GET" && request.method != "HEAD")
-    return reply(json_error(405, "GET, HEAD or POST only"));
+    return reply(json_error_response(405, "GET, HEAD or POST only"));
 
   if (request.path == "/") {
     const WebAsset* index = find_web_asset("/index.html");
@@ -178,14 +170,15 @@ HttpReply DashboardServer::route(HttpRequest& request) {
   if (matches(kStatic, request)) {
     const std::string path = "/" + request.matches[1];
     const WebAsset* asset = find_web_asset(path);
-    if (asset == nullptr || path == "/index.html") return reply(json_error(404, "no such file"));
+    if (asset == nullptr || path == "/index.html")
+      return reply(json_error_response(404, "no such file"));
     HttpResponse file;
     file.set_content(std::string(reinterpret_cast<const char*>(asset->data), asset->size),
                      std::string(content_type_of(path)));
     return reply(std::move(file));
   }
   if (request.path == "/metrics") return metrics(request);
-  if (!request.path.starts_with("/api/")) return reply(json_error(404, "no such page"));
+  if (!request.path.starts_with("/api/")) return reply(json_error_response(404, "no such page"));
 
   auto who = viewer(request);
   if (auto* refusal = std::get_if<HttpResponse>(&who)) return reply(std::move(*refusal));
@@ -198,14 +191,15 @@ HttpReply DashboardServer::route(HttpRequest& request) {
   if (request.path == "/api/jobs") return jobs(viewer);
   if (matches(kJob, request)) {
     auto job = store_.get(viewer.identity, request.matches[1]);
-    if (!job) return reply(json_error(404, "no such job"));
+    if (!job) return reply(json_error_response(404, "no such job"));
     return json_reply(job_json(*job, hub_));
   }
   if (matches(kEvents, request)) {
-    if (request.method == "HEAD") return reply(json_error(405, "an event stream has no HEAD"));
+    if (request.method == "HEAD")
+      return reply(json_error_response(405, "an event stream has no HEAD"));
     return events(viewer, request.matches[1], request);
   }
-  return reply(json_error(404, "no such page"));
+  return reply(json_error_response(404, "no such page"));
 }
 
 HttpReply DashboardServer::login(const HttpRequest& request) {
@@ -224,7 +218,7 @@ HttpReply DashboardServer::jobs(const Viewer& who) {
   std::string page_token;
   do {
     auto page = store_.list(who.identity, {}, JobStore::kMaxPageSize, page_token);
-    if (!page) return reply(json_error(500, page.error().to_string()));
+    if (!page) return reply(json_error_response(500, page.error().to_string()));
     jobs.insert(jobs.end(), page->jobs.begin(), page->jobs.end());
     page_token = page->next_page_token;
   } while (!page_token.empty());
@@ -248,7 +242,7 @@ HttpReply DashboardServer::metrics(const HttpRequest& request) {
 
 HttpReply DashboardServer::events(const Viewer& who, const std::string& job_id,
                                   const HttpRequest& request) {
-  if (!store_.get(who.identity, job_id)) return reply(json_error(404, "no such job"));
+  if (!store_.get(who.identity, job_id)) return reply(json_error_response(404, "no such job"));
   // A reconnecting EventSource names the last event it has; ?from= starts anywhere.
   std::int64_t from = 1;
   try {
@@ -257,20 +251,21 @@ HttpReply DashboardServer::events(const Viewer& who, const std::string& job_id,
     else if (auto given = request.param("from"))
       from = std::stoll(*given);
   } catch (const std::exception&) {
-    return reply(json_error(400, "from: not a number"));
+    return reply(json_error_response(400, "from: not a number"));
   }
   const int retry = listener_->limits().retry_after_s;
   switch (quota_.acquire(who.identity)) {
     case StreamQuota::Admission::kServerFull:
       metrics_.dashboard_refused("streams_full");
       spdlog::warn("event=dashboard_refused reason=streams_full identity={}", who.identity);
-      return reply(json_error(503, "the dashboard holds as many event streams as it may", retry));
+      return reply(
+          json_error_response(503, "the dashboard holds as many event streams as it may", retry));
     case StreamQuota::Admission::kIdentityFull:
       metrics_.dashboard_refused("identity_streams_full");
       spdlog::warn("event=dashboard_refused reason=identity_streams_full identity={}",
                    who.identity);
-      return reply(
-          json_error(429, "this identity has as many event streams open as it may", retry));
+      return reply(json_error_response(
+          429, "this identity has as many event streams open as it may", retry));
     case StreamQuota::Admission::kAdmitted:
       break;
   }

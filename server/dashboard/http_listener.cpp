@@ -13,8 +13,6 @@
 #include <cerrno>
 #include <cstring>
 
-#include "hotbed/core/json_quote.h"
-
 namespace hotbed::server {
 
 namespace {
@@ -35,14 +33,6 @@ std::string peer_address(const sockaddr_storage& addr) {
     inet_ntop(AF_INET6, &a->sin6_addr, text, sizeof text);
   }
   return text;
-}
-
-HttpResponse error_response(int status, const std::string& message, int retry_after_s = 0) {
-  HttpResponse r;
-  r.status = status;
-  r.set_content("{\"error\": " + json_quote(message) + "}", "application/json");
-  if (retry_after_s > 0) r.set_header("Retry-After", std::to_string(retry_after_s));
-  return r;
 }
 
 }  // namespace
@@ -221,8 +211,8 @@ void HttpListener::accept_all(Clock::time_point now) {
     if (other_.load() >= limits_.max_other_connections) {
       // Told at once, never left hanging; the socket buffer takes this small answer whole.
       const std::string busy = serialize_response(
-          error_response(503, "the dashboard holds as many connections as it may; retry later",
-                         limits_.retry_after_s),
+          json_error_response(503, "the dashboard holds as many connections as it may; retry later",
+                              limits_.retry_after_s),
           false);
       (void)!send(fd, busy.data(), busy.size(), MSG_NOSIGNAL);
       ::close(fd);
@@ -287,7 +277,7 @@ void HttpListener::try_request(Connection& c, Clock::time_point now) {
   c.continue_sent = false;
   if (parse.outcome == RequestParse::Outcome::kBad) {
     c.in.clear();
-    on_reply(c, HttpReply{error_response(parse.status, parse.reason), nullptr, nullptr}, false,
+    on_reply(c, HttpReply{json_error_response(parse.status, parse.reason), nullptr, nullptr}, false,
              now);
     return;
   }
@@ -305,7 +295,7 @@ void HttpListener::try_request(Connection& c, Clock::time_point now) {
     try {
       done.reply = handler_(request);
     } catch (const std::exception& error) {
-      done.reply = HttpReply{error_response(500, error.what()), nullptr, nullptr};
+      done.reply = HttpReply{json_error_response(500, error.what()), nullptr, nullptr};
     }
     post(std::move(done));
   });

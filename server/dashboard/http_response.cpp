@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "hotbed/core/json_quote.h"
+
 namespace hotbed::server {
 
 namespace {
@@ -28,6 +30,14 @@ void HttpResponse::set_header(std::string name, std::string value) {
 void HttpResponse::set_content(std::string content, std::string type) {
   body = std::move(content);
   content_type = std::move(type);
+}
+
+HttpResponse json_error_response(int status, const std::string& message, int retry_after_s) {
+  HttpResponse response;
+  response.status = status;
+  response.set_content("{\"error\": " + json_quote(message) + "}", "application/json");
+  if (retry_after_s > 0) response.set_header("Retry-After", std::to_string(retry_after_s));
+  return response;
 }
 
 std::string_view reason_phrase(int status) {

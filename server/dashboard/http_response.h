@@ -20,6 +20,10 @@ struct HttpResponse {
   void set_content(std::string content, std::string type);
 };
 
+/// {"error": message} as JSON with `status`, and Retry-After when `retry_after_s` > 0: every
+/// refusal of the dashboard, the listener's and the routes'.
+HttpResponse json_error_response(int status, const std::string& message, int retry_after_s = 0);
+
 /// "OK", "Not Found", … ("" for a code it does not know).
 std::string_view reason_phrase(int status);
 

@@ -16,15 +16,9 @@ double monolayer_to_bulk_voidage(double area_voidage) {
 
 void deposit_monolayer_voidage(const gas::GasGrid& g, const particles::ParticleStore& p,
                                std::vector<double>& voidage) {
-  // Projected area per cell first, in store order (independent of threads), then the
-  // conversion.
-  std::vector<double> area(g.cells(), 0.0);
-  for (std::size_t n = 0; n < p.size(); ++n) {
-    if (above_gas(g, p.position[n].z())) continue;
-    const double ap = std::numbers::pi * p.radius[n] * p.radius[n];
-    const CellWeights c = deposit_weights(g, p.position[n].x(), p.position[n].z());
-    for (int j = 0; j < 4; ++j) area[static_cast<std::size_t>(c.cell[j])] += c.weight[j] * ap;
-  }
+  // Projected area per cell first, then the conversion.
+  const std::vector<double> area =
+      deposit_per_cell(g, p, [](double r) { return std::numbers::pi * r * r; });
   const double cell_area = g.dx() * g.dz();
   voidage.assign(g.cells(), 1.0);
   for (std::size_t c = 0; c < g.cells(); ++c)

@@ -27,15 +27,8 @@ CellWeights deposit_weights(const gas::GasGrid& g, double x, double z) {
 
 void deposit_voidage(const gas::GasGrid& g, const particles::ParticleStore& p,
                      std::vector<double>& voidage) {
-  // Solid volume per cell first, then ε = 1 − V_s/V_c: the sum over spheres runs in store
-  // order, so the result does not depend on threads.
-  std::vector<double> solid(g.cells(), 0.0);
-  for (std::size_t n = 0; n < p.size(); ++n) {
-    if (above_gas(g, p.position[n].z())) continue;
-    const double vp = sphere_volume(p.radius[n]);
-    const CellWeights c = deposit_weights(g, p.position[n].x(), p.position[n].z());
-    for (int j = 0; j < 4; ++j) solid[static_cast<std::size_t>(c.cell[j])] += c.weight[j] * vp;
-  }
+  // Solid volume per cell first, then ε = 1 − V_s/V_c.
+  const std::vector<double> solid = deposit_per_cell(g, p, sphere_volume);
   const double vc = g.cell_volume();
   voidage.assign(g.cells(), 1.0);
   for (std::size_t c = 0; c < g.cells(); ++c) voidage[c] = std::fmax(0.0, 1.0 - solid[c] / vc);

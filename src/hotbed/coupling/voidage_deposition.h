@@ -81,6 +81,22 @@ inline bool above_gas(const gas::GasGrid& g, double z) { return above_outlet(z, 
 /// CIC weights of the point (x, z) [m] onto the cell centres of `g`.
 CellWeights deposit_weights(const gas::GasGrid& g, double x, double z);
 
+/// Σ_p w_pc q(r_p) per cell (the grid's cell order) over the spheres of `p` below the outlet,
+/// q = `per_sphere(radius)`: a volume for the slab voidage, an area for the monolayer's.
+/// Summed in store order, so the result does not depend on threads.
+template <typename PerSphere>
+std::vector<double> deposit_per_cell(const gas::GasGrid& g, const particles::ParticleStore& p,
+                                     PerSphere per_sphere) {
+  std::vector<double> sum(g.cells(), 0.0);
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    if (above_gas(g, p.position[n].z())) continue;
+    const double q = per_sphere(p.radius[n]);
+    const CellWeights c = deposit_weights(g, p.position[n].x(), p.position[n].z());
+    for (int j = 0; j < 4; ++j) sum[static_cast<std::size_t>(c.cell[j])] += c.weight[j] * q;
+  }
+  return sum;
+}
+
 /// ε per cell from the spheres of `p` below the outlet (resized to g.cells()); ε ≥ 0.
 void deposit_voidage(const gas::GasGrid& g, const particles::ParticleStore& p,
                      std::vector<double>& voidage);

@@ -119,6 +119,10 @@ class Runner {
   }
   /// The gas flows once settling is over (and not at all in a case without gas).
   bool gas_flows() const { return gas_ && state_.step >= schedule_.settle_steps; }
+  /// Simulated time since gas-on [s] (negative while settling).
+  double since_gas_on() const {
+    return static_cast<double>(state_.step - schedule_.settle_steps) * p_.numerics.dem_time_step;
+  }
   /// One DEM step, preceded by a CFD step at the start of each CFD interval.
   Status advance();
   /// The frame's fluidization statistics, in a case with gas.
@@ -301,9 +305,7 @@ Status Runner::emit_frame() {
     stats::add_frame(state_.pressure_window, state_.time, f.bed->pressure_drop_ratio);
     f.defluidization = stats::defluidization(state_.particles, state_.gas.grid, *f.bed,
                                              stats::pressure_spread(state_.pressure_window));
-    const double gas_time =
-        static_cast<double>(state_.step - schedule_.settle_steps) * p_.numerics.dem_time_step;
-    if (gas_time >= stats::kAlarmGrace) watch_defluidization(*f.defluidization);
+    if (since_gas_on() >= stats::kAlarmGrace) watch_defluidization(*f.defluidization);
   }
   std::vector<double> cohesion;
   if (p_.bridges.enabled) {
@@ -427,9 +429,7 @@ std::optional<stats::BedStats> Runner::bed_stats() {
 
 Status Runner::advance() {
   if (gas_flows() && (state_.step - schedule_.settle_steps) % schedule_.cfd_every == 0) {
-    const double since_gas_on =
-        static_cast<double>(state_.step - schedule_.settle_steps) * p_.numerics.dem_time_step;
-    if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps, since_gas_on);
+    if (Status s = gas_->gas_step(state_, state_.step == schedule_.settle_steps, since_gas_on());
         !s.ok())
       return s;
     const std::int64_t gas_steps = (state_.step - schedule_.settle_steps) / schedule_.cfd_every;
