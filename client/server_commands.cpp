@@ -24,6 +24,7 @@
 #include "hotbed/case/utf8_fields.h"
 #include "hotbed/core/json_quote.h"
 #include "hotbed/core/sha256.h"
+#include "hotbed/stats/forecast_text.h"
 #include "progress_printer.h"
 #include "server/events/stream_columns.h"
 #include "server_connection.h"
@@ -34,6 +35,22 @@ namespace {
 
 namespace fs = std::filesystem;
 using v1::JobState;
+
+// The newest frame's defluidization index and forecast, at the job's present speed.
+void print_defluidization(const v1::Job& job) {
+  const v1::StatsFrame& f = job.newest_frame();
+  if (f.has_defluidization_index())
+    std::printf("  defluidization index %.2f at t = %.4g s\n", f.defluidization_index(),
+                f.time_s());
+  if (!f.has_defluidization_forecast_s()) return;
+  const auto& p = job.progress();
+  std::optional<double> speed;
+  if (p.remaining_wall_seconds_estimate() > 0.0 && p.end_time_s() > p.simulated_time_s())
+    speed = p.remaining_wall_seconds_estimate() / (p.end_time_s() - p.simulated_time_s());
+  const stats::Forecast forecast{f.defluidization_forecast_s(), f.defluidization_forecast_low_s(),
+                                 f.defluidization_forecast_high_s()};
+  std::printf("  %s\n", stats::forecast_text(forecast, speed).c_str());
+}
 
 std::string to_json(const google::protobuf::Message& m) {
   std::string out;
@@ -406,6 +423,7 @@ void add_server_commands(CLI::App& app, int& exit_code) {
                     where.executor_job_id().c_str(),
                     where.node().empty() ? "no node yet" : where.node().c_str(), job.attempts());
       }
+      if (job.has_newest_frame()) print_defluidization(job);
       if (!job.error_message().empty()) std::printf("  error: %s\n", job.error_message().c_str());
     }
     exit_code = 0;

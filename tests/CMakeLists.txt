@@ -148,7 +148,8 @@ endif()
 # The Prometheus alerting rules (deploy/prometheus/) on a series recorded from a bed that
 # defluidized.
 add_test(NAME unit.prometheus_rules
-         COMMAND promtool test rules ${PROJECT_SOURCE_DIR}/deploy/prometheus/hotbed-rules.test.yml)
+         COMMAND promtool test rules ${PROJECT_SOURCE_DIR}/deploy/prometheus/hotbed-rules.test.yml
+                 ${PROJECT_SOURCE_DIR}/deploy/prometheus/hotbed-forecast-rules.test.yml)
 set_tests_properties(unit.prometheus_rules PROPERTIES LABELS unit TIMEOUT 60)
 
 # The study's report (python3 -m hotbed.report) on small results files written here.

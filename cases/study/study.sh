@@ -36,6 +36,9 @@ p110_frozen|paper_110C.json|FROM_SETTLED agglomerates.frozen_rotation=true
 p110_4umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=1.84
 p110_2umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=0.92 numerics.duration_s=2
 p110_5umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=2.3 numerics.duration_s=2
+  # A bed that keeps bubbling, for the forecast's false warnings (docs/paper.md §7): it settles
+  # itself, so it needs no settled run.
+f110_4umf|paper_110C.json|gas.inlet_superficial_velocity_m_per_s=1.84
 RUNS
   # The step convergence of §2: each seed settles itself at its own step, then 2 s of gas.
   for step in 5e-7 1e-6 2e-6 4e-6; do

@@ -31,6 +31,21 @@ groups:
           description: >-
             Defluidization index {{ $value | printf "%.2f" }} on average over 5 minutes, for 5
             minutes (a freely bubbling bed stays below 0.3).
+      # The forecast (docs/model.md §22) is present only while the index's trend expects the
+      # alarm within 12 s of bed time; its median error on the study's runs is about 40 %
+      # (docs/paper.md §7), so this is a warning to look, not a page. It must hold for two
+      # minutes: a lone frame's forecast from a noisy index is not one.
+      - alert: HotbedDefluidizationExpected
+        expr: hotbed_job_defluidization_forecast_seconds < 12
+        for: 2m
+        labels:
+          severity: warning
+        annotations:
+          summary: "Bed {{ $labels.name }} ({{ $labels.job_id }}) is expected to defluidize"
+          description: >-
+            Defluidization alarm expected in {{ $value | printf "%.1f" }} s of bed time, by the
+            trend of the defluidization index. Check the bed before it locks: lower the inlet
+            gas temperature or raise the velocity.
       - alert: HotbedQueueBacklog
         expr: hotbed_queue_length > 100
         for: 30m

@@ -98,6 +98,14 @@ std::string ServerMetrics::scrape(const std::optional<std::string>& owner) {
                                        "pressure drop over the bed weight per area, newest frame");
   MetricFamily index = gauge_family("hotbed_job_defluidization_index",
                                     "defluidization index, 0 fluidized to 1, newest frame");
+  // Present only while the newest frame expects the alarm within the forecast's horizon.
+  MetricFamily forecast =
+      gauge_family("hotbed_job_defluidization_forecast_seconds",
+                   "simulated seconds from the newest frame to the expected defluidization alarm");
+  MetricFamily forecast_low = gauge_family("hotbed_job_defluidization_forecast_low_seconds",
+                                           "low end of the forecast's 80 % interval [s]");
+  MetricFamily forecast_high = gauge_family("hotbed_job_defluidization_forecast_high_seconds",
+                                            "high end of the forecast's 80 % interval [s]");
   if (auto running = store_.running_jobs()) {
     for (const JobRecord& job : *running) {
       if (owner && job.owner != *owner) continue;
@@ -111,9 +119,15 @@ std::string ServerMetrics::scrape(const std::optional<std::string>& owner) {
         add_gauge(pressure, labels, frame->pressure_drop_ratio());
       if (frame->has_defluidization_index())
         add_gauge(index, labels, frame->defluidization_index());
+      if (frame->has_defluidization_forecast_s()) {
+        add_gauge(forecast, labels, frame->defluidization_forecast_s());
+        add_gauge(forecast_low, labels, frame->defluidization_forecast_low_s());
+        add_gauge(forecast_high, labels, frame->defluidization_forecast_high_s());
+      }
     }
   }
-  for (MetricFamily* f : {&throughput, &simulated, &agglomerates, &pressure, &index})
+  for (MetricFamily* f : {&throughput, &simulated, &agglomerates, &pressure, &index, &forecast,
+                          &forecast_low, &forecast_high})
     families.push_back(std::move(*f));
 
   MetricFamily watch =

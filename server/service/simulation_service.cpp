@@ -11,6 +11,7 @@
 #include "hotbed/case/case_json.h"
 #include "hotbed/case/start_state_check.h"
 #include "hotbed/core/sha256.h"
+#include "server/events/newest_frame.h"
 #include "server/service/fetch_reactor.h"
 #include "server/service/job_convert.h"
 #include "server/service/rich_status.h"
@@ -315,6 +316,9 @@ grpc::ServerUnaryReactor* SimulationService::GetJob(grpc::CallbackServerContext*
     auto job = ctx_.store.get(owner, request->job_id());
     if (job) {
       *response = job_message(*job, request->view() != v1::JOB_VIEW_BASIC);
+      if (job->state == JobState::kRunning)
+        if (auto frame = newest_frame(ctx_.hub, job->id))
+          *response->mutable_newest_frame() = *frame;
     } else {
       status = from_store_error(job.error(), request->job_id());
     }

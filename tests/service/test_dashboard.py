@@ -128,7 +128,9 @@ class Dashboard(unittest.TestCase):
         self.assertGreater(later, first)
         self.assertIn("RUNNING", self.text("job-state"))
         charts = self.browser.find_elements(By.CSS_SELECTOR, "#charts .uplot canvas")
-        self.assertGreaterEqual(len(charts), 7, "seven charts")
+        self.assertGreaterEqual(len(charts), 8, "eight charts")
+        self.assertTrue(self.browser.find_elements(By.CSS_SELECTOR, "#forecast-chart .uplot"),
+                        "the forecast's chart")
         # Most of the run on the page (60 of its 90 frames: gas on, bubbling), for the picture.
         wait_for(lambda: self.frames() >= 60, 120, "60 frames")
         time.sleep(0.5)
@@ -139,6 +141,8 @@ class Dashboard(unittest.TestCase):
         wait_for(lambda: "SUCCEEDED" in self.text("job-state"), 30, "the final state")
         self.assertFalse(self.browser.find_element(By.ID, "alarm-banner").is_displayed(),
                          "a bubbling bed raises no alarm")
+        # The forecast needs 3 s of gas (docs/model.md §22); this run has less: no outlook.
+        self.assertFalse(self.browser.find_element(By.ID, "forecast-banner").is_displayed())
         type(self).alice_job = job
 
     def test_3_another_identity_sees_nothing(self):

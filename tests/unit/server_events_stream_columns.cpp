@@ -41,6 +41,7 @@ stats::FrameStats full_frame() {
   f.inlet_superficial_velocity = 0.45;
   f.bed = stats::BedStats{310.0, 1.04, 0.065, 0.18, {}};
   f.defluidization = stats::Defluidization{0.1, 0.2, 0.3, 0.4, 0.27};
+  f.forecast = stats::Forecast{6.0, 1.6, 14.7};
   return f;
 }
 
@@ -93,14 +94,17 @@ TEST(StreamColumns, NoValueYetIsLeftUnset) {
   settling.bed->pressure_drop = std::numeric_limits<double>::quiet_NaN();
   settling.bed->pressure_drop_ratio = std::numeric_limits<double>::quiet_NaN();
   settling.defluidization.reset();
+  settling.forecast.reset();
   v1::StatsFrame message;
   server::set_stream_columns(settling, message);
   EXPECT_FALSE(message.has_pressure_drop_pa());
   EXPECT_FALSE(message.has_defluidization_index());
+  EXPECT_FALSE(message.has_defluidization_forecast_s()) << "NaN: no forecast, left unset";
   EXPECT_TRUE(message.has_bed_height_m());
   stats::FrameStats got;
   server::read_stream_columns(message, got);
   ASSERT_TRUE(got.bed);
   EXPECT_TRUE(std::isnan(got.bed->pressure_drop)) << "read back as no value yet";
   EXPECT_FALSE(got.defluidization);
+  EXPECT_FALSE(got.forecast);
 }

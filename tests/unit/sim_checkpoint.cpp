@@ -30,6 +30,7 @@ sim::SimulationState stepped_state(const params::CaseParams& p) {
   s.frames_written = 7;
   s.snapshots_written = 2;
   for (int k = 0; k < 60; ++k) stats::add_frame(s.pressure_window, 0.2 + 0.01 * k, 1.0 + 0.001 * k);
+  for (int k = 0; k < 300; ++k) stats::add_frame(s.forecast_fit, 1.0 + 0.01 * k, 0.1 + 0.002 * k);
   return s;
 }
 
@@ -78,6 +79,8 @@ TEST(Checkpoint, RoundTripRestoresEveryField) {
   EXPECT_EQ(back.pressure_window.time, s.pressure_window.time);
   EXPECT_EQ(back.pressure_window.ratio, s.pressure_window.ratio);
   EXPECT_EQ(back.pressure_window.since, s.pressure_window.since);
+  ASSERT_TRUE(stats::forecast(s.forecast_fit)) << "the stepped state has a forecast to carry";
+  EXPECT_EQ(back.forecast_fit.to_array(), s.forecast_fit.to_array());
   // The stepped state really has contact history to carry.
   EXPECT_GE(s.walls.contacts(), 1);
   double shear = 0.0;

@@ -102,8 +102,8 @@ async function showJobs() {
 }
 
 // ---- charts ----------------------------------------------------------------------------------
-function chart(parent, title, series, {yLabel = "", bars = false, xLabel = "t [s]", threshold = null} = {}) {
-  const box = el("div", {class: "card"});
+function chart(parent, title, series, {yLabel = "", bars = false, xLabel = "t [s]", threshold = null, bands = null, id = null} = {}) {
+  const box = el("div", id ? {class: "card", id} : {class: "card"});
   parent.append(box);
   const opts = {
     title, width: 440, height: 230, legend: {live: false},
@@ -121,6 +121,7 @@ function chart(parent, title, series, {yLabel = "", bars = false, xLabel = "t [s
   if (bars) Object.assign(opts.series[1], {paths: uPlot.paths.bars({size: [0.8, 40]}), fill: COLORS[0] + "88",
                                           points: {show: false}});
   if (threshold !== null) opts.scales.y = {range: [0, 1]};
+  if (bands) opts.bands = bands;
   const u = new uPlot(opts, [[], ...series.map(() => [])], box);
   const fit = () => u.setSize({width: Math.max(300, box.clientWidth - 24), height: 230});
   requestAnimationFrame(fit);
@@ -156,6 +157,10 @@ const COLUMNS = {
   bubble_fraction: (f) => num(f.bubble_fraction),
   bed_height_mm: (f) => 1000 * num(f.bed_height_m),
   defluidization_index: (f) => num(f.defluidization_index),
+  // The forecast as the time of the expected alarm (frame time + time to it), docs/model.md §22.
+  forecast_alarm_s: (f) => num(f.time_s || 0) + num(f.defluidization_forecast_s),
+  forecast_low_s: (f) => num(f.time_s || 0) + num(f.defluidization_forecast_low_s),
+  forecast_high_s: (f) => num(f.time_s || 0) + num(f.defluidization_forecast_high_s),
   mean_particle_c: (f) => num(f.mean_particle_temperature_k) - K,
   outlet_gas_c: (f) => num(f.gas_outlet_temperature_k) - K,
 };
@@ -165,9 +170,10 @@ async function showJob(jobId) {
   leave();
   const {job} = await api(`/api/jobs/${jobId}`);
   const banner = el("div", {class: "banner", id: "alarm-banner", hidden: ""});
+  const outlook = el("div", {class: "banner outlook", id: "forecast-banner", hidden: ""});
   const facts = el("div", {class: "facts"});
   const grid = el("div", {class: "grid", id: "charts"});
-  view.append(el("h1", {}, job.name || job.id, el("small", {class: "id"}, job.id)), banner, facts, grid);
+  view.append(el("h1", {}, job.name || job.id, el("small", {class: "id"}, job.id)), banner, outlook, facts, grid);
   const series = {t: []};
   for (const k of Object.keys(COLUMNS)) series[k] = [];
   let latest = null, state = job.state, frames = 0;
@@ -176,10 +182,25 @@ async function showJob(jobId) {
   const cDp = chart(grid, "Pressure drop and bubbles", [{label: "ΔP / (W/A)"}, {label: "bubble fraction"}], {yLabel: "[-]"});
   const cH = chart(grid, "Bed height", [{label: "bed height [mm]"}], {yLabel: "mm"});
   const cIdx = chart(grid, "Defluidization index", [{label: "index"}], {yLabel: "0 fluidized … 1", threshold: me.alarm_threshold});
+  // The expected alarm time with its 80 % interval as a band (series 3 down to series 2).
+  const cFc = chart(grid, "Defluidization forecast: expected alarm time",
+                    [{label: "expected alarm [s]"}, {label: "low [s]", width: 1}, {label: "high [s]", width: 1}],
+                    {yLabel: "s", id: "forecast-chart", bands: [{series: [3, 2], fill: COLORS[1] + "33"}]});
   const cT = chart(grid, "Temperatures", [{label: "mean particle [°C]"}, {label: "outlet gas [°C]"}], {yLabel: "°C"});
   const cHist = chart(grid, "Agglomerate sizes, latest frame", [{label: "agglomerates"}], {xLabel: "spheres per body", yLabel: "count", bars: true});
   const cProf = chart(grid, "Temperature above the distributor, latest frame", [{label: "gas [°C]"}, {label: "particles [°C]"}], {xLabel: "height [mm]", yLabel: "°C"});
 
+  // The newest frame's forecast in words, as the CLI says it; hidden while there is none.
+  function renderOutlook() {
+    const f = latest || {};
+    if (state !== "JOB_STATE_RUNNING" || f.defluidization_forecast_s === undefined) { outlook.hidden = true; return; }
+    const p = f.progress || {};
+    const left = num(p.end_time_s) - num(p.simulated_time_s), wall = num(p.remaining_wall_seconds_estimate);
+    const inWall = left > 0 && wall > 0 ? `, about ${duration(num(f.defluidization_forecast_s) * wall / left)} at the present speed` : "";
+    outlook.hidden = false;
+    outlook.textContent = `Defluidization expected in ${num(f.defluidization_forecast_s).toFixed(1)} s of bed time ` +
+      `(${num(f.defluidization_forecast_low_s).toFixed(1)}–${num(f.defluidization_forecast_high_s).toFixed(1)} s)${inWall}`;
+  }
   function renderFacts() {
     const p = (latest && latest.progress) || job.progress || {};
     const total = num(p.total_steps), frac = total > 0 ? num(p.step) / total : 0;
@@ -197,6 +218,8 @@ async function showJob(jobId) {
     cDp.setData([series.t, series.pressure_drop_ratio, series.bubble_fraction]);
     cH.setData([series.t, series.bed_height_mm]);
     cIdx.setData([series.t, series.defluidization_index]);
+    cFc.setData([series.t, series.forecast_alarm_s, series.forecast_low_s, series.forecast_high_s]);
+    renderOutlook();
     cT.setData([series.t, series.mean_particle_c, series.outlet_gas_c]);
     if (latest && latest.agglomerate_size) {
       const counts = (latest.agglomerate_size.counts || []).map(num);

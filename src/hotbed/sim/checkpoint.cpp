@@ -1,6 +1,7 @@
 #include "hotbed/sim/checkpoint.h"
 
 #include <algorithm>
+#include <array>
 #include <span>
 #include <string_view>
 #include <system_error>
@@ -192,6 +193,22 @@ Status read_pressure_window(const Hdf5File& f, stats::PressureWindow& w) {
   return {};
 }
 
+// Checkpoints written before the forecast existed resume with an empty fit, which gathers
+// again from the next frame (docs/model.md §22).
+Status read_forecast_fit(const Hdf5File& f, stats::ForecastFit& fit) {
+  fit = {};
+  if (!f.exists("/forecast_fit")) return {};
+  auto values = f.read<double>("/forecast_fit");
+  if (!values.ok()) return values.error();
+  if (values->size() != stats::ForecastFit::kStateSize)
+    return Error{"inconsistent checkpoint (forecast fit: " + std::to_string(values->size()) +
+                 " values, " + std::to_string(stats::ForecastFit::kStateSize) + " expected)"};
+  std::array<double, stats::ForecastFit::kStateSize> a{};
+  std::copy(values->begin(), values->end(), a.begin());
+  fit = stats::ForecastFit::from_array(a);
+  return {};
+}
+
 }  // namespace
 
 Status write_checkpoint(const std::filesystem::path& path, SimulationState& state,
@@ -241,6 +258,7 @@ Status write_checkpoint(const std::filesystem::path& path, SimulationState& stat
           f.write("/pending/judged_repulsion", std::span<const double>(state.judged_repulsion)),
           f.write("/pressure_window/time", std::span<const double>(state.pressure_window.time)),
           f.write("/pressure_window/ratio", std::span<const double>(state.pressure_window.ratio)),
+          f.write("/forecast_fit", std::span<const double>(state.forecast_fit.to_array())),
           write_elutriated(f, state.elutriated), write_gas(f, state)})
       if (!s.ok()) return s;
     if (Status s = f.close(); !s.ok()) return s;
@@ -353,6 +371,7 @@ Result<CheckpointInfo> read_checkpoint(const std::filesystem::path& path, Simula
     *target = std::move(*values);
   }
   if (Status s = read_pressure_window(f, state.pressure_window); !s.ok()) return s.error();
+  if (Status s = read_forecast_fit(f, state.forecast_fit); !s.ok()) return s.error();
   auto elutriated = read_elutriated(f);
   if (!elutriated.ok()) return elutriated.error();
   state.elutriated = std::move(*elutriated);

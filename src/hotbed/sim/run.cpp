@@ -258,6 +258,7 @@ Status Runner::start_from_state() {
   state_.sintered_pairs = 0;
   state_.alarm_armed = true;
   state_.pressure_window = {};
+  state_.forecast_fit = {};
   state_.ended_contact_times.clear();
   state_.judged_repulsion.clear();
   state_.energy_ledger = {};
@@ -306,6 +307,8 @@ Status Runner::emit_frame() {
     f.defluidization = stats::defluidization(state_.particles, state_.gas.grid, *f.bed,
                                              stats::pressure_spread(state_.pressure_window));
     if (since_gas_on() >= stats::kAlarmGrace) watch_defluidization(*f.defluidization);
+    stats::add_frame(state_.forecast_fit, since_gas_on(), f.defluidization->index);
+    f.forecast = stats::forecast(state_.forecast_fit);
   }
   std::vector<double> cohesion;
   if (p_.bridges.enabled) {

@@ -15,6 +15,7 @@
 #include "hotbed/neighbor/verlet_list.h"
 #include "hotbed/particles/elutriated_sphere.h"
 #include "hotbed/particles/particle_store.h"
+#include "hotbed/stats/defluidization_forecast.h"
 #include "hotbed/stats/pressure_spread.h"
 
 namespace hotbed::sim {
@@ -34,6 +35,7 @@ struct SimulationState {
   std::int64_t sintered_pairs = 0;            ///< pairs whose bridge merged their bodies so far
   bool alarm_armed = true;  ///< the next rise of the defluidization index raises an alarm
   stats::PressureWindow pressure_window;  ///< ΔP/(W/A) of the last frames with gas flowing
+  stats::ForecastFit forecast_fit;        ///< the defluidization index's trend since gas-on
   /// Since the last stats frame: durations of the sphere–sphere contacts that ended [s], and
   /// f_rep,max = kn δmax of the bridged contacts judged [N].
   std::vector<double> ended_contact_times, judged_repulsion;

@@ -1,5 +1,6 @@
 #include "hotbed/stats/frame_columns.h"
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -37,6 +38,20 @@ FrameColumn bed(std::string_view name, std::string_view field, double BedStats::
           [m](FrameStats& f, ColumnValue v) {
             if (!f.bed) f.bed = BedStats{kNaN, kNaN, 0.0, 0.0, {}};
             (*f.bed).*m = as_double(v);
+          }};
+}
+
+// A column of the defluidization forecast: NaN in a case with gas while none is made.
+FrameColumn forecast(std::string_view name, std::string_view field, double Forecast::*m) {
+  return {name, field, false,
+          [m](const FrameStats& f) -> std::optional<ColumnValue> {
+            if (!f.bed) return std::nullopt;
+            return ColumnValue(f.forecast ? (*f.forecast).*m : kNaN);
+          },
+          [m](FrameStats& f, ColumnValue v) {
+            if (!std::isfinite(as_double(v))) return;
+            if (!f.forecast) f.forecast = Forecast{kNaN, kNaN, kNaN};
+            (*f.forecast).*m = as_double(v);
           }};
 }
 
@@ -96,6 +111,9 @@ std::vector<FrameColumn> make_columns() {
          return ColumnValue(*f.inlet_superficial_velocity);
        },
        [](FrameStats& f, ColumnValue v) { f.inlet_superficial_velocity = as_double(v); }},
+      forecast("defluidization_forecast", "defluidization_forecast_s", &Forecast::expected),
+      forecast("defluidization_forecast_low", "defluidization_forecast_low_s", &Forecast::low),
+      forecast("defluidization_forecast_high", "defluidization_forecast_high_s", &Forecast::high),
   };
 }
 

@@ -21,6 +21,7 @@
 #include "hotbed/particles/particle_store.h"
 #include "hotbed/stats/bed_stats.h"
 #include "hotbed/stats/defluidization.h"
+#include "hotbed/stats/defluidization_forecast.h"
 #include "hotbed/stats/histogram.h"
 
 namespace hotbed::stats {
@@ -53,6 +54,9 @@ struct FrameStats {
   std::optional<BedStats> bed;
   /// Once the gas flows: the defluidization indicators and index.
   std::optional<Defluidization> defluidization;
+  /// Once the gas flows and the index's trend gives one within kForecastHorizon: the time from
+  /// this frame to the expected alarm and its interval [s] (defluidization_forecast.h).
+  std::optional<Forecast> forecast;
   /// In a case with gas: the mixing-cup gas temperature at the outlet [K].
   std::optional<double> gas_outlet_temperature;
   /// In a case with gas: U [m/s] the distributor gave in the latest gas step (0 while settling;
