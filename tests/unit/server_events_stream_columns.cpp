@@ -41,6 +41,7 @@ stats::FrameStats full_frame() {
   f.inlet_superficial_velocity = 0.45;
   f.bed = stats::BedStats{310.0, 1.04, 0.065, 0.18, {}};
   f.defluidization = stats::Defluidization{0.1, 0.2, 0.3, 0.4, 0.27};
+  f.defluidization->bottom_temperature = 381.4;
   f.forecast = stats::Forecast{6.0, 1.6, 14.7};
   return f;
 }

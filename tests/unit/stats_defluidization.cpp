@@ -89,3 +89,15 @@ TEST(Defluidization, AStillPressureCountsAsNoBubblesWhereAVoidRemains) {
                                          bed_stats(0.9, 0.25 * stats::kBubblingFraction), 0.008);
   EXPECT_NEAR(few.no_bubbles, 0.75, 1e-12);
 }
+
+TEST(Defluidization, TheBottomLayersTemperatureIsItsMassWeightedMean) {
+  auto p = bed(0.2, false);
+  // The layer's spheres at 370 K but one heavier sphere (twice the density) at 400 K; the
+  // sphere high up at 300 K does not count.
+  for (std::size_t i = 0; i < p.size(); ++i) p.temperature[i] = 370.0;
+  p.mass[3] *= 2.0;
+  p.temperature[3] = 400.0;
+  p.temperature[10] = 300.0;
+  const auto d = stats::defluidization(p, grid(), bed_stats(1.0, 0.2));
+  EXPECT_NEAR(d.bottom_temperature, (9 * 370.0 + 2 * 400.0) / 11.0, 1e-9);
+}

@@ -14,6 +14,9 @@
 //                        rows, 6 mm in the paper's grid) slower than kImmobileSpeed
 //   agglomerated_bottom  mass share of the bottom layer's spheres that belong to agglomerates
 //   index                the mean of the four, 0 … 1
+//   bottom_temperature   mass-weighted mean temperature of the bottom layer's spheres [K], where
+//                        the gas gives up its heat and the bridges grow first (docs/paper.md §6);
+//                        not an indicator, but what a forecast needs (docs/paper.md §7)
 //
 // An alarm is raised when the index rises through kAlarmThreshold and re-armed once it has
 // fallen below kAlarmRearm (a hysteresis, so a noisy index raises one alarm, not many). None is
@@ -43,6 +46,7 @@ struct Defluidization {
   double immobile_bottom = 0.0;
   double agglomerated_bottom = 0.0;
   double index = 0.0;
+  double bottom_temperature = 0.0;  ///< [K]; 0 with no sphere in the bottom layer
 };
 
 /// The indicators and the index from a frame's bed statistics (ΔP must be finite: gas on) and

@@ -101,6 +101,17 @@ std::vector<FrameColumn> make_columns() {
          if (!f.defluidization) f.defluidization = Defluidization{};
          f.defluidization->index = as_double(v);
        }},
+      {"bottom_particle_temperature", "bottom_particle_temperature_k", false,
+       [](const FrameStats& f) -> std::optional<ColumnValue> {
+         if (!f.bed) return std::nullopt;
+         return ColumnValue(f.defluidization && f.defluidization->bottom_temperature > 0.0
+                                ? f.defluidization->bottom_temperature
+                                : kNaN);
+       },
+       [](FrameStats& f, ColumnValue v) {
+         if (!f.defluidization) f.defluidization = Defluidization{};
+         f.defluidization->bottom_temperature = as_double(v);
+       }},
       bed("pressure_drop", "pressure_drop_pa", &BedStats::pressure_drop),
       bed("pressure_drop_ratio", "pressure_drop_ratio", &BedStats::pressure_drop_ratio),
       bed("bed_height", "bed_height_m", &BedStats::bed_height),
