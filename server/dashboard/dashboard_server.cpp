@@ -140,6 +140,7 @@ HttpReply DashboardServer::route(HttpRequest& request) {
   static const std::regex kStatic(R"(/static/(.+))");
   static const std::regex kJob(R"(/api/jobs/(j-[0-9a-f]{16}))");
   static const std::regex kEvents(R"(/api/jobs/(j-[0-9a-f]{16})/events)");
+  static const std::regex kBed(R"(/api/jobs/(j-[0-9a-f]{16})/bed)");
 
   if (request.method == "POST") {
     if (request.path == "/api/login") return login(request);
@@ -193,6 +194,13 @@ HttpReply DashboardServer::route(HttpRequest& request) {
     auto job = store_.get(viewer.identity, request.matches[1]);
     if (!job) return reply(json_error_response(404, "no such job"));
     return json_reply(job_json(*job, hub_));
+  }
+  if (matches(kBed, request)) {
+    if (!store_.get(viewer.identity, request.matches[1]))
+      return reply(json_error_response(404, "no such job"));
+    auto picture = hub_.pictures().get(request.matches[1]);
+    if (!picture) return reply(json_error_response(404, "no picture of this bed yet"));
+    return json_reply(*picture);
   }
   if (matches(kEvents, request)) {
     if (request.method == "HEAD")

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "server/store/job_store.h"
+#include "server/stream/bed_picture_board.h"
 
 namespace hotbed::server {
 
@@ -47,6 +48,10 @@ class StreamHub {
   bool closed(const std::string& job_id) const;
   /// Listeners of `job_id` now registered.
   std::size_t listeners(const std::string& job_id) const;
+  /// The running jobs' newest bed pictures, which live beside their events but are not events
+  /// (never stored, too large to send each watcher).
+  BedPictureBoard& pictures() { return pictures_; }
+  const BedPictureBoard& pictures() const { return pictures_; }
 
  private:
   struct Channel {
@@ -60,6 +65,7 @@ class StreamHub {
   mutable std::mutex mutex_;
   std::map<std::string, Channel> channels_;
   std::int64_t next_token_ = 1;
+  BedPictureBoard pictures_;
 };
 
 }  // namespace hotbed::server

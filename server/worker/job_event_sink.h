@@ -5,6 +5,7 @@
 
 #include <string_view>
 
+#include "hotbed/sim/bed_picture.h"
 #include "hotbed/v1/service.pb.h"
 #include "server/store/job_store.h"
 
@@ -19,6 +20,9 @@ class JobEventSink {
   virtual void progress(const JobProgress& progress) = 0;
   /// A line of the job's log.txt only; from any thread.
   virtual void note(v1::LogLevel level, std::string_view text) = 0;
+  /// The bed after a snapshot, for the dashboard's live picture; where none is shown (a
+  /// cluster node), dropped.
+  virtual void picture(const sim::BedPicture& /*picture*/) {}
 
   /// Each line of `text` as a LogLine event and a line of log.txt.
   void log(std::string_view text);

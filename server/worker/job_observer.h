@@ -33,6 +33,7 @@ class JobObserver : public sim::Observer {
   void on_frame(const stats::FrameStats& frame, const sim::Progress& progress) override;
   void on_log(const std::string& line) override;
   void on_alarm(const sim::Alarm& alarm) override;
+  void on_snapshot(const sim::BedPicture& picture) override { sink_.picture(picture); }
 
   /// Sends the latest progress if a frame came after the last update.
   void flush();

@@ -35,7 +35,9 @@ namespace fs = std::filesystem;
 class JobChannel : public JobEventSink {
  public:
   JobChannel(JobStore& store, StreamHub& hub, std::string id, const fs::path& log_file)
-      : log_(log_file),
+      : hub_(hub),
+        id_(id),
+        log_(log_file),
         writer_(
             store, hub, std::move(id),
             [this](const std::string& what) { note(v1::LOG_LEVEL_ERROR, what); },
@@ -60,6 +62,7 @@ class JobChannel : public JobEventSink {
 
   void progress(const JobProgress& p) override { writer_.progress(p); }
   void note(v1::LogLevel level, std::string_view text) override { log_.note(level, text); }
+  void picture(const sim::BedPicture& picture) override { hub_.pictures().put(id_, picture); }
 
   /// Waits until every event and progress update so far is stored.
   void flush() { writer_.flush(); }
@@ -84,6 +87,8 @@ class JobChannel : public JobEventSink {
     if (stop) stop();
   }
 
+  StreamHub& hub_;
+  std::string id_;
   std::atomic<bool> disk_full_{false};
   std::mutex stop_mutex_;
   std::function<void()> stop_for_disk_;

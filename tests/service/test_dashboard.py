@@ -4,7 +4,8 @@ Selenium, against a real server with tokens, running short cases of the demo bed
 
 - a wrong token is refused at the login, and the API answers 401 without one;
 - alice's job appears in her list, and its page's curves grow while it runs (the frame count
-  and the charts' data), the defluidization index with its threshold drawn;
+  and the charts' data), the defluidization index with its threshold drawn, the forecast's
+  chart, and the bed drawn from its newest snapshot and redrawn as snapshots come;
 - bob, logged in with his own token, sees nothing of alice's: an empty list, 404 for her job,
   its events and, in /metrics, no series of it;
 - a bed that is hot from the start glues and defluidizes at once (cases/demo_glued.json): the
@@ -131,6 +132,17 @@ class Dashboard(unittest.TestCase):
         self.assertGreaterEqual(len(charts), 8, "eight charts")
         self.assertTrue(self.browser.find_elements(By.CSS_SELECTOR, "#forecast-chart .uplot"),
                         "the forecast's chart")
+        # The bed itself, from the newest snapshot, drawn and then redrawn as the run goes on.
+        picture = wait_for(lambda: self.text("bed-time").startswith("t = ") and self.text("bed-time"),
+                           60, "the bed's picture")
+        self.assertRegex(picture, r"t = [0-9.]+ s: \d+ spheres, \d+ in agglomerates")
+        painted = self.browser.execute_script(
+            "const c = document.getElementById('bed-canvas'), d = c.getContext('2d')"
+            ".getImageData(0, 0, c.width, c.height).data; let n = 0;"
+            "for (let i = 3; i < d.length; i += 4) if (d[i] > 0) n++; return n;")
+        self.assertGreater(painted, 1000, "spheres drawn on the canvas")
+        wait_for(lambda: self.text("bed-time") != picture, 60, "a newer picture while it runs")
+        self.assertEqual(client.get(job, full=False).state, service_pb2.JOB_STATE_RUNNING)
         # Most of the run on the page (60 of its 90 frames: gas on, bubbling), for the picture.
         wait_for(lambda: self.frames() >= 60, 120, "60 frames")
         time.sleep(0.5)

@@ -130,6 +130,38 @@ function chart(parent, title, series, {yLabel = "", bars = false, xLabel = "t [s
   return u;
 }
 
+// The bed from its newest snapshot (/api/jobs/ID/bed, bed_picture_board.h): the spheres in the
+// x–z plane coloured by temperature (blue coolest, red hottest of the picture), the members of
+// agglomerates outlined, the thicker the larger their body. Shows the column up to a little
+// above its highest sphere.
+function bedPicture(parent) {
+  const canvas = el("canvas", {id: "bed-canvas", width: 260, height: 520});
+  const caption = el("div", {class: "caption", id: "bed-time"}, "no snapshot yet");
+  parent.append(el("div", {class: "card", id: "bed-card"}, el("div", {class: "card-title"}, "The bed, newest snapshot"), canvas, caption));
+  return function draw(p) {
+    const n = p.x.length, ctx = canvas.getContext("2d");
+    let top = 0, tMin = Infinity, tMax = -Infinity, glued = 0;
+    for (let i = 0; i < n; i++) {
+      top = Math.max(top, p.z[i] + p.r[i]); tMin = Math.min(tMin, p.t[i]); tMax = Math.max(tMax, p.t[i]);
+      if (p.size[i] > 1) glued++;
+    }
+    const shown = Math.min(p.height_mm, 1.1 * top + 2);
+    const scale = Math.min(canvas.width / p.width_mm, canvas.height / shown);
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    ctx.strokeStyle = "#57606a"; ctx.lineWidth = 1;
+    ctx.strokeRect(0.5, canvas.height - shown * scale + 0.5, p.width_mm * scale - 1, shown * scale - 1);
+    const span = tMax - tMin > 1e-9 ? tMax - tMin : 1;
+    for (let i = 0; i < n; i++) {
+      const x = p.x[i] * scale, y = canvas.height - p.z[i] * scale, r = Math.max(1, p.r[i] * scale);
+      ctx.beginPath(); ctx.arc(x, y, r, 0, 2 * Math.PI);
+      ctx.fillStyle = `hsl(${240 - 240 * (p.t[i] - tMin) / span}, 85%, 50%)`; ctx.fill();
+      if (p.size[i] > 1) { ctx.strokeStyle = "#000"; ctx.lineWidth = Math.min(3, 0.5 + 0.5 * Math.log2(p.size[i])); ctx.stroke(); }
+    }
+    caption.textContent = `t = ${num(p.time_s).toFixed(2)} s: ${n} spheres, ${glued} in agglomerates; ` +
+                          `${(tMin - K).toFixed(1)}–${(tMax - K).toFixed(1)} °C`;
+  };
+}
+
 // Follows one job's events; calls on.frame(frame), on.state(change), on.alarm(alarm), on.end().
 function follow(jobId, on) {
   const source = new EventSource(`/api/jobs/${jobId}/events`);
@@ -188,6 +220,18 @@ async function showJob(jobId) {
                     {yLabel: "s", id: "forecast-chart", bands: [{series: [3, 2], fill: COLORS[1] + "33"}]});
   const cT = chart(grid, "Temperatures", [{label: "mean particle [°C]"}, {label: "outlet gas [°C]"}], {yLabel: "°C"});
   const cHist = chart(grid, "Agglomerate sizes, latest frame", [{label: "agglomerates"}], {xLabel: "spheres per body", yLabel: "count", bars: true});
+  const drawBed = bedPicture(grid);
+  let bedAsked = 0, bedTime = null;
+  // A new picture at most every 2 s of wall time, and only when a snapshot came since.
+  async function refreshBed() {
+    const now = Date.now();
+    if (now - bedAsked < 2000) return;
+    bedAsked = now;
+    try {
+      const p = await api(`/api/jobs/${jobId}/bed`);
+      if (p.time_s !== bedTime) { bedTime = p.time_s; drawBed(p); }
+    } catch (e) { /* none yet (404), or a job run on a cluster node */ }
+  }
   const cProf = chart(grid, "Temperature above the distributor, latest frame", [{label: "gas [°C]"}, {label: "particles [°C]"}], {xLabel: "height [mm]", yLabel: "°C"});
 
   // The newest frame's forecast in words, as the CLI says it; hidden while there is none.
@@ -232,8 +276,10 @@ async function showJob(jobId) {
                      (pr.particle_temperature_k || []).map((t) => (t === "NaN" ? null : t - K))]);
     }
     renderFacts();
+    refreshBed();
   });
   renderFacts();
+  refreshBed();
   follow(jobId, {
     frame(f) {
       frames++;

@@ -468,6 +468,7 @@ Status Runner::write_snapshot() {
       !s.ok())
     return s;
   ++state_.snapshots_written;
+  observer_.on_snapshot(bed_picture(p, state_.time, p_.geometry.width, p_.geometry.height));
   return {};
 }
 

@@ -10,6 +10,7 @@
 
 #include "hotbed/core/error.h"
 #include "hotbed/params/case_params.h"
+#include "hotbed/sim/bed_picture.h"
 #include "hotbed/stats/frame_stats.h"
 
 namespace hotbed::sim {
@@ -53,6 +54,8 @@ class Observer {
   virtual void on_frame(const stats::FrameStats& /*frame*/, const Progress& /*progress*/) {}
   virtual void on_log(const std::string& /*line*/) {}
   virtual void on_alarm(const Alarm& /*alarm*/) {}
+  /// After each snapshot is written: the spheres as a picture of the bed shows them.
+  virtual void on_snapshot(const BedPicture& /*picture*/) {}
 };
 
 enum class RunStatus { kCompleted, kStopped };
