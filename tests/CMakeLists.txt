@@ -166,6 +166,13 @@ set_tests_properties(unit.pressure_detector PROPERTIES
   LABELS unit TIMEOUT 60
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python")
 
+# The forecast's calibration replays the engine's forecast (cases/study/forecast_calibration.py).
+add_test(NAME unit.forecast_calibration
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_forecast_calibration.py)
+set_tests_properties(unit.forecast_calibration PROPERTIES
+  LABELS unit TIMEOUT 60
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/client/python")
+
 # The README's install lines for the Python package, run as written (a few seconds).
 add_test(NAME unit.python_install_as_documented
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/python_install_as_documented.sh ${PROJECT_SOURCE_DIR})

@@ -11,7 +11,12 @@ the frames before each alarm, each run weighted equally. Leave-one-run-out: each
 run is judged with the factors of the others; each run that stays silent with the factors of
 all the defluidizing runs.
 
-usage: forecast_calibration.py CSV... -o DIR [--name forecast]
+Runs of the present engine join by their results.h5 (--results NAME=PATH): their index is
+the engine's own, time counts from gas-on, and the pressure detector reads their ΔP signal
+(/pressure_signal/, 200 Hz) where they have one. They are judged, not calibrated on (the
+factors stay those of the CSV runs), so that adding a run never moves the engine's constants.
+
+usage: forecast_calibration.py CSV... -o DIR [--name forecast] [--results NAME=PATH ...]
 """
 import argparse
 import collections
@@ -129,13 +134,40 @@ def load(paths):
     return runs
 
 
-def plant_warning(run, weight_pa=1.0):
-    """The pressure detector's first warning on the frames' ΔP (100 Hz), or None."""
+def load_results(name, path):
+    """A run of the present engine from its results.h5 (time from gas-on)."""
+    import h5py
+    with h5py.File(path, "r") as f:
+        ts = f["timeseries"]
+        time, phase = ts["time"][:], ts["phase"][:]
+        index, ratio = ts["defluidization_index"][:], ts["pressure_drop_ratio"][:]
+        signal = None
+        if "pressure_signal" in f:
+            signal = (f["pressure_signal/time"][:], f["pressure_signal/pressure_drop"][:])
+    gas_on = time[np.nonzero(phase == 1)[0][0]]
+    t = time - gas_on
+    keep = t >= 0
+    t, index, ratio = t[keep], index[keep], ratio[keep]
+    fired = alarm_from_frames.alarms(t, index)
+    run = {"name": name, "t": t, "index": index, "ratio": ratio, "alarm": fired[0] if fired else None,
+           "raw": raw_extrapolation(t, index), "judged_only": True}
+    if signal is not None:
+        st, dp = signal
+        run["signal"] = (st - gas_on, dp)
+    return run
+
+
+def plant_warning(run):
+    """The pressure detector's first warning: on the run's ΔP signal where it has one, else on
+    its frames' ΔP/(W/A) (100 Hz); None if it never warns."""
     sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../../client/python"))
     from hotbed import pressure_detector
-    t = run["t"]
-    pick = np.isfinite(run["ratio"]) & (t > 0)
-    return pressure_detector.first_warning(t[pick], run["ratio"][pick] * weight_pa, gas_on_s=0.0)
+    if "signal" in run:
+        t, dp = run["signal"]
+    else:
+        t, dp = run["t"], run["ratio"]
+    pick = np.isfinite(dp) & (t > 0)
+    return pressure_detector.first_warning(t[pick], dp[pick], gas_on_s=0.0)
 
 
 def main(argv=None):
@@ -143,12 +175,17 @@ def main(argv=None):
     parser.add_argument("csv", nargs="+")
     parser.add_argument("-o", "--out", required=True)
     parser.add_argument("--name", default="forecast")
+    parser.add_argument("--results", action="append", default=[], metavar="NAME=PATH")
     args = parser.parse_args(argv)
     runs = load(args.csv)
+    for spec in args.results:
+        name, _, path = spec.partition("=")
+        if not path:
+            parser.error(f"--results: NAME=PATH expected, got {spec!r}")
+        runs[name] = load_results(name, path)
     # A bed glued at gas-on (alarm within the grace) leaves nothing to forecast.
     runs = {k: v for k, v in runs.items() if v["alarm"] is None or v["alarm"] > 1.0}
-    defluidizing = [r for r in runs.values() if r["alarm"]]
-    silent = [r for r in runs.values() if not r["alarm"]]
+    defluidizing = [r for r in runs.values() if r["alarm"] and not r.get("judged_only")]
     final = calibrate(defluidizing)
     rows, curves = [], []
     for run in runs.values():
