@@ -10,7 +10,12 @@ std::optional<v1::StatsFrame> newest_frame(const StreamHub& hub, const std::stri
                                            int look_back) {
   const std::int64_t latest = hub.latest(job_id);
   if (latest <= 0) return std::nullopt;
-  auto recent = hub.recent(job_id, std::max<std::int64_t>(1, latest - look_back + 1), look_back);
+  // The hub's recent events may begin later than the look-back (a job's first events, stored
+  // at submission, were never among them): look back as far as they reach.
+  std::optional<std::vector<JobEvent>> recent;
+  for (std::int64_t from = std::max<std::int64_t>(1, latest - look_back + 1);
+       !recent && from <= latest; ++from)
+    recent = hub.recent(job_id, from, look_back);
   if (!recent) return std::nullopt;
   for (auto it = recent->rbegin(); it != recent->rend(); ++it) {
     v1::JobEvent event;

@@ -217,6 +217,44 @@ TEST(ServerService, SubmitQueuesAndGetReturnsTheJob) {
   EXPECT_EQ(got.case_spec().particles().species(0).count(), 20);
 }
 
+// `hotbed status` shows the defluidization forecast from the newest frame the server holds of a
+// RUNNING job (Job.newest_frame); a job that is not running has none.
+TEST(ServerService, GetJobOfARunningJobCarriesItsNewestFrame) {
+  Server s;
+  v1::Job job;
+  ASSERT_TRUE(submit(s, small_case(), job).ok());
+  ASSERT_TRUE(s.store().next_queued().ok());  // a worker claims it: RUNNING
+  for (int i = 1; i <= 3; ++i) {
+    v1::JobEvent e;
+    e.mutable_stats_frame()->set_time_s(2.0 * i);
+    e.mutable_stats_frame()->set_defluidization_index(0.1 * i);
+    if (i == 3) {
+      e.mutable_stats_frame()->set_defluidization_forecast_s(6.0);
+      e.mutable_stats_frame()->set_defluidization_forecast_low_s(1.6);
+      e.mutable_stats_frame()->set_defluidization_forecast_high_s(14.7);
+    }
+    auto seq = s.store().append_event(job.id(), "frame", e.SerializeAsString());
+    ASSERT_TRUE(seq.ok());
+    s.hub().publish(JobEvent{job.id(), *seq, "frame", e.SerializeAsString(), 0});
+  }
+  const auto get = [&] {
+    v1::GetJobRequest r;
+    r.set_job_id(job.id());
+    r.set_view(v1::JOB_VIEW_BASIC);
+    v1::Job got;
+    auto c = context();
+    EXPECT_TRUE(s.stub().GetJob(c.get(), r, &got).ok());
+    return got;
+  };
+  const v1::Job running = get();
+  ASSERT_TRUE(running.has_newest_frame());
+  EXPECT_EQ(running.newest_frame().time_s(), 6.0) << "the newest, not the first";
+  EXPECT_EQ(running.newest_frame().defluidization_forecast_s(), 6.0);
+  EXPECT_EQ(running.newest_frame().defluidization_forecast_high_s(), 14.7);
+  ASSERT_TRUE(s.store().transition(job.id(), JobState::kRunning, JobState::kSucceeded, "").ok());
+  EXPECT_FALSE(get().has_newest_frame()) << "a finished job forecasts nothing";
+}
+
 // A megabyte of job id is an INVALID_ARGUMENT that quotes only its start, not a status too
 // large for gRPC's metadata (which the client would see as INTERNAL).
 TEST(ServerService, AHugeJobIdIsRefusedWithAShortMessage) {
