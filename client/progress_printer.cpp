@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "hotbed/core/json_quote.h"
-#include "hotbed/stats/forecast_text.h"
 #include "hotbed/stats/frame_columns.h"
 
 namespace hotbed::cli {
@@ -88,14 +87,10 @@ void ProgressPrinter::on_frame(const stats::FrameStats& f, const sim::Progress& 
     std::fprintf(out_, "  dP/(W/A) %.3f  bubbles %.2f  bed %.4f m", f.bed->pressure_drop_ratio,
                  f.bed->bubble_fraction, f.bed->bed_height);
   if (f.defluidization) std::fprintf(out_, "  defluidization %.2f", f.defluidization->index);
-  if (f.forecast) {
-    const double bed_seconds =
-        p.step > 0 ? static_cast<double>(p.steps_this_run) * p.time / static_cast<double>(p.step)
-                   : 0.0;
-    std::optional<double> speed;
-    if (bed_seconds > 0.0 && p.wall_seconds > 0.0) speed = p.wall_seconds / bed_seconds;
-    std::fprintf(out_, "  %s", stats::forecast_text(*f.forecast, speed).c_str());
-  }
+  // Short on the live line, which must fit a terminal; `hotbed status` says it in full.
+  if (f.forecast)
+    std::fprintf(out_, "  defluidization in %.1f s (%.1f–%.1f)", f.forecast->expected,
+                 f.forecast->low, f.forecast->high);
   if (live_) {
     std::fprintf(out_, "\033[K");
     line_open_ = true;

@@ -37,7 +37,6 @@ EVIDENCE = 2.0  # s of fitted frames before a forecast is made
 HORIZON = 12.0  # s; no forecast beyond it
 THRESHOLD = 0.5  # stats/defluidization.h kAlarmThreshold
 COVERAGE = (0.1, 0.9)  # the interval's quantiles
-SILENT_RUN_ENDS = {}  # run: end [s], filled from the frames
 
 
 def raw_extrapolation(t, index):
@@ -92,11 +91,26 @@ def calibrate(runs):
     return math.exp(med), math.exp(lo), math.exp(hi)
 
 
+def armed(t, index):
+    """Whether the alarm is armed after each frame (sim/run.cpp: fired at THRESHOLD after the
+    grace, re-armed below alarm_from_frames.REARM); the engine forecasts only while it is."""
+    out, on = np.ones(len(t), bool), True
+    for k, (tk, yk) in enumerate(zip(t, index)):
+        if math.isfinite(yk) and tk >= alarm_from_frames.GRACE:
+            if on and yk >= THRESHOLD:
+                on = False
+            elif not on and yk < alarm_from_frames.REARM:
+                on = True
+        out[k] = on
+    return out
+
+
 def forecasts(run, factors):
-    """(expected, low, high) after each frame, NaN beyond the horizon or without a forecast."""
+    """(expected, low, high) after each frame, NaN beyond the horizon, without a forecast or
+    while the alarm has fired."""
     med, lo, hi = factors
     expected = run["raw"] * med
-    within = np.isfinite(expected) & (expected <= HORIZON)
+    within = np.isfinite(expected) & (expected <= HORIZON) & armed(run["t"], run["index"])
     nan = np.full(len(expected), np.nan)
     return (np.where(within, expected, nan), np.where(within, run["raw"] * lo, nan),
             np.where(within, run["raw"] * hi, nan))
@@ -141,20 +155,37 @@ def load_results(name, path):
         ts = f["timeseries"]
         time, phase = ts["time"][:], ts["phase"][:]
         index, ratio = ts["defluidization_index"][:], ts["pressure_drop_ratio"][:]
+        stored = ts["defluidization_forecast"][:] if "defluidization_forecast" in ts else None
         signal = None
         if "pressure_signal" in f:
             signal = (f["pressure_signal/time"][:], f["pressure_signal/pressure_drop"][:])
-    gas_on = time[np.nonzero(phase == 1)[0][0]]
+    # The engine counts from the step that ends settling, whose frame is the last of phase 0.
+    first_main = np.nonzero(phase == 1)[0][0]
+    gas_on = time[first_main - 1] if first_main > 0 else time[0]
     t = time - gas_on
     keep = t >= 0
     t, index, ratio = t[keep], index[keep], ratio[keep]
+    if stored is not None:
+        stored = stored[keep]
     fired = alarm_from_frames.alarms(t, index)
     run = {"name": name, "t": t, "index": index, "ratio": ratio, "alarm": fired[0] if fired else None,
            "raw": raw_extrapolation(t, index), "judged_only": True}
     if signal is not None:
         st, dp = signal
         run["signal"] = (st - gas_on, dp)
+    if stored is not None:
+        run["engine_forecast"] = stored
     return run
+
+
+def check_replay(run, factors):
+    """The largest difference [s] between the replay and the forecast the engine stored, and
+    the frames where only one of them has one."""
+    replay = forecasts(run, factors)[0]
+    stored = run["engine_forecast"]
+    both = np.isfinite(replay) & np.isfinite(stored)
+    differ = int(np.count_nonzero(np.isfinite(replay) != np.isfinite(stored)))
+    return (float(np.max(np.abs(replay[both] - stored[both]))) if both.any() else 0.0), differ
 
 
 def plant_warning(run):
@@ -214,6 +245,11 @@ def main(argv=None):
         for c in curves:
             f.write(f"{c[0]},{c[1]:.2f}," + ",".join(f"{x:.4g}" for x in c[2:]) + "\n")
     plot(runs, curves, os.path.join(args.out, args.name + "_runs.png"))
+    for run in runs.values():
+        if "engine_forecast" in run:
+            gap, differ = check_replay(run, final)
+            print(f"{run['name']}: replay against the engine's stored forecast: largest "
+                  f"difference {gap:.3g} s, {differ} frames with only one of them")
     print(f"factors from every defluidizing run: median {final[0]:.4f}, "
           f"{COVERAGE[0]:.0%} {final[1]:.4f}, {COVERAGE[1]:.0%} {final[2]:.4f}")
     return 0

@@ -317,8 +317,16 @@ grpc::ServerUnaryReactor* SimulationService::GetJob(grpc::CallbackServerContext*
     if (job) {
       *response = job_message(*job, request->view() != v1::JOB_VIEW_BASIC);
       if (job->state == JobState::kRunning)
-        if (auto frame = newest_frame(ctx_.hub, job->id))
+        if (auto frame = newest_frame(ctx_.hub, job->id)) {
+          // Its scalars: the histograms and profiles are the stream's.
+          frame->clear_profiles();
+          frame->clear_agglomerate_size();
+          frame->clear_agglomerate_mass();
+          frame->clear_contact_time();
+          frame->clear_cohesion_force();
+          frame->clear_repulsion_force();
           *response->mutable_newest_frame() = *frame;
+        }
     } else {
       status = from_store_error(job.error(), request->job_id());
     }

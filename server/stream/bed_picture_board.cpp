@@ -1,57 +1,22 @@
 #include "server/stream/bed_picture_board.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <span>
+
+#include "server/stream/bed_picture_json.h"
 
 namespace hotbed::server {
-namespace {
-
-// `"name": [v0, v1, …]` with each value printed by `format` (after scaling).
-template <typename T>
-void append_array(std::string& out, const char* name, std::span<const T> values, double scale,
-                  const char* format) {
-  out += ", \"";
-  out += name;
-  out += "\": [";
-  char text[32];
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    std::snprintf(text, sizeof text, format, static_cast<double>(values[i]) * scale);
-    if (i > 0) out += ',';
-    out += text;
-  }
-  out += ']';
-}
-
-}  // namespace
-
-std::string bed_picture_json(const sim::BedPicture& p) {
-  std::string out;
-  out.reserve(p.x.size() * 32 + 128);
-  char head[128];
-  std::snprintf(head, sizeof head, "{\"time_s\": %.6g, \"width_mm\": %.6g, \"height_mm\": %.6g",
-                p.time, 1e3 * p.width, 1e3 * p.height);
-  out += head;
-  append_array<float>(out, "x", p.x, 1e3, "%.3f");
-  append_array<float>(out, "z", p.z, 1e3, "%.3f");
-  append_array<float>(out, "r", p.radius, 1e3, "%.4f");
-  append_array<float>(out, "t", p.temperature, 1.0, "%.2f");
-  append_array<std::int32_t>(out, "size", p.body_size, 1.0, "%.0f");
-  out += '}';
-  return out;
-}
 
 void BedPictureBoard::put(const std::string& job_id, const sim::BedPicture& picture) {
   auto json = std::make_shared<const std::string>(bed_picture_json(picture));
   std::lock_guard lock(mutex_);
-  if (pictures_.find(job_id) == pictures_.end()) {
-    order_.push_back(job_id);
-    if (order_.size() > kJobs) {
-      pictures_.erase(order_.front());
-      order_.pop_front();
-    }
-  }
+  // The job moves to the back: the jobs that sent a picture least recently give way first.
+  if (pictures_.count(job_id)) order_.erase(std::find(order_.begin(), order_.end(), job_id));
+  order_.push_back(job_id);
   pictures_[job_id] = std::move(json);
+  if (order_.size() > kJobs) {
+    pictures_.erase(order_.front());
+    order_.pop_front();
+  }
 }
 
 std::shared_ptr<const std::string> BedPictureBoard::get(const std::string& job_id) const {

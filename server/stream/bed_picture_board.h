@@ -3,11 +3,8 @@
 // dashboard's job page: each snapshot the engine writes replaces the job's picture. Pictures
 // are never stored (results.h5 holds the snapshots); a job run on a cluster node sends none.
 // The pictures of the kJobs jobs that sent one last are kept, finished ones included, so a page
-// opened just after the end still shows the bed.
-//
-// JSON, lengths in mm and temperatures in K, one entry per sphere:
-//   {"time_s": t, "width_mm": W, "height_mm": H,
-//    "x": […], "z": […], "r": […], "t": […], "size": […]}   size: spheres in its body
+// opened just after the end still shows the bed. Each is kept as its JSON (bed_picture_json.h),
+// made once on the engine's thread.
 
 #include <cstdint>
 #include <deque>
@@ -32,10 +29,7 @@ class BedPictureBoard {
  private:
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const std::string>> pictures_;
-  std::deque<std::string> order_;  ///< jobs by their first picture, the oldest first
+  std::deque<std::string> order_;  ///< jobs by their newest picture, the least recent first
 };
-
-/// The picture as the JSON above.
-std::string bed_picture_json(const sim::BedPicture& picture);
 
 }  // namespace hotbed::server

@@ -141,10 +141,11 @@ class Dashboard(unittest.TestCase):
             ".getImageData(0, 0, c.width, c.height).data; let n = 0;"
             "for (let i = 3; i < d.length; i += 4) if (d[i] > 0) n++; return n;")
         self.assertGreater(painted, 1000, "spheres drawn on the canvas")
-        wait_for(lambda: self.text("bed-time") != picture, 60, "a newer picture while it runs")
-        self.assertEqual(client.get(job, full=False).state, service_pb2.JOB_STATE_RUNNING)
+        wait_for(lambda: self.text("bed-time") != picture, 60, "a newer picture of the bed")
         # Most of the run on the page (60 of its 90 frames: gas on, bubbling), for the picture.
         wait_for(lambda: self.frames() >= 60, 120, "60 frames")
+        # The forecast needs 3 s of gas (docs/model.md §22); this run has less: no outlook.
+        self.assertFalse(self.browser.find_element(By.ID, "forecast-banner").is_displayed())
         time.sleep(0.5)
         self.shot("dashboard_job.png")
         self.assertEqual(client.wait(job, timeout_s=300), service_pb2.JOB_STATE_SUCCEEDED)
@@ -153,8 +154,6 @@ class Dashboard(unittest.TestCase):
         wait_for(lambda: "SUCCEEDED" in self.text("job-state"), 30, "the final state")
         self.assertFalse(self.browser.find_element(By.ID, "alarm-banner").is_displayed(),
                          "a bubbling bed raises no alarm")
-        # The forecast needs 3 s of gas (docs/model.md §22); this run has less: no outlook.
-        self.assertFalse(self.browser.find_element(By.ID, "forecast-banner").is_displayed())
         type(self).alice_job = job
 
     def test_3_another_identity_sees_nothing(self):

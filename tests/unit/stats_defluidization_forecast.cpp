@@ -110,7 +110,9 @@ TEST(DefluidizationForecast, ACarriedFitGoesOnExactlyAsTheUninterruptedOne) {
       ASSERT_EQ(whole.to_array(), split.to_array()) << k;
       const auto a = stats::forecast(whole), b = stats::forecast(split);
       ASSERT_EQ(a.has_value(), b.has_value());
-      if (a) EXPECT_EQ(a->expected, b->expected);
+      if (a) {
+        EXPECT_EQ(a->expected, b->expected);
+      }
     }
   }
 }

@@ -39,7 +39,7 @@ class Replay(unittest.TestCase):
         # A bed that bubbles on: no rise, so no forecast within the horizon (a rounding-level
         # slope may leave a raw extrapolation of ages).
         t, y = series(15.0, lambda x: 0.12 + (0.06 if round(x / FRAME) % 2 else -0.06))
-        run = {"t": t, "raw": fc.raw_extrapolation(t, y)}
+        run = {"t": t, "index": y, "raw": fc.raw_extrapolation(t, y)}
         self.assertTrue(np.isnan(fc.forecasts(run, (0.4643, 0.1245, 1.1346))[0]).all())
 
     def test_its_constants_are_the_engines(self):
@@ -50,6 +50,9 @@ class Replay(unittest.TestCase):
         self.assertEqual(float(const["Memory"]), fc.MEMORY)
         self.assertEqual(float(const["Evidence"]), fc.EVIDENCE)
         self.assertEqual(float(const["Horizon"]), fc.HORIZON)
+        alarm = open(os.path.join(SOURCE, "src", "hotbed", "stats", "defluidization.h")).read()
+        self.assertEqual(float(re.search(r"kAlarmThreshold = (\d+\.\d+);", alarm).group(1)),
+                         fc.THRESHOLD)
         # The factors the engine uses are those the calibration prints for the study's runs.
         table = open(os.path.join(SOURCE, "docs", "figures", "paper", "forecast_loo.md")).read()
         printed = re.search(r"median (\d+\.\d+), low (\d+\.\d+), high (\d+\.\d+)", table).groups()

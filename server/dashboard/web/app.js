@@ -221,17 +221,22 @@ async function showJob(jobId) {
   const cT = chart(grid, "Temperatures", [{label: "mean particle [°C]"}, {label: "outlet gas [°C]"}], {yLabel: "°C"});
   const cHist = chart(grid, "Agglomerate sizes, latest frame", [{label: "agglomerates"}], {xLabel: "spheres per body", yLabel: "count", bars: true});
   const drawBed = bedPicture(grid);
-  let bedAsked = 0, bedTime = null;
-  // A new picture at most every 2 s of wall time, and only when a snapshot came since.
+  let bedAsked = 0, bedTime = null, bedLater = null;
+  // At most one fetch every 2 s of wall time; a call within that is not dropped but made when
+  // the 2 s are up, so the page always ends on the newest picture.
   async function refreshBed() {
-    const now = Date.now();
-    if (now - bedAsked < 2000) return;
-    bedAsked = now;
+    const wait = bedAsked + 2000 - Date.now();
+    if (wait > 0) {
+      if (!bedLater) bedLater = setTimeout(() => { bedLater = null; refreshBed(); }, wait);
+      return;
+    }
+    bedAsked = Date.now();
     try {
       const p = await api(`/api/jobs/${jobId}/bed`);
-      if (p.time_s !== bedTime) { bedTime = p.time_s; drawBed(p); }
+      if (p.time_s !== bedTime && p.x.length) { bedTime = p.time_s; drawBed(p); }
     } catch (e) { /* none yet (404), or a job run on a cluster node */ }
   }
+  cleanup.push(() => bedLater && clearTimeout(bedLater));
   const cProf = chart(grid, "Temperature above the distributor, latest frame", [{label: "gas [°C]"}, {label: "particles [°C]"}], {xLabel: "height [mm]", yLabel: "°C"});
 
   // The newest frame's forecast in words, as the CLI says it; hidden while there is none.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "hotbed/particles/particle_store.h"
+
 namespace hotbed::sim {
 
 BedPicture bed_picture(const particles::ParticleStore& p, double time, double width,

@@ -8,7 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "hotbed/particles/particle_store.h"
+namespace hotbed::particles {
+class ParticleStore;
+}
 
 namespace hotbed::sim {
 

@@ -308,7 +308,7 @@ Status Runner::emit_frame() {
                                              stats::pressure_spread(state_.pressure_window));
     if (since_gas_on() >= stats::kAlarmGrace) watch_defluidization(*f.defluidization);
     stats::add_frame(state_.forecast_fit, since_gas_on(), f.defluidization->index);
-    f.forecast = stats::forecast(state_.forecast_fit);
+    if (state_.alarm_armed) f.forecast = stats::forecast(state_.forecast_fit);
   }
   std::vector<double> cohesion;
   if (p_.bridges.enabled) {

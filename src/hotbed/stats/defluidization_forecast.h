@@ -14,24 +14,27 @@
 // over the frames of the study's defluidizing runs (cases/study/forecast_calibration.py,
 // docs/paper.md §7), so the interval is meant to hold the alarm in about 80 % of frames. The
 // index rises faster near the alarm than its trend so far, hence a median below 1. No forecast
-// is made beyond kForecastHorizon: a bed whose index rises slowly is not being warned about.
+// is made beyond kForecastHorizon: a bed whose index rises slowly is not being warned about, nor
+// (sim/run.cpp) once the alarm has fired, until it is re-armed: the alarm is no longer ahead.
 //
 // Judged on those runs (docs/paper.md §7), the forecast misses the target of 25 % at half-way
 // in four of six runs and warns in the 100 °C bed, which never defluidized in its 20 s: the
 // index's trend alone does not separate a bed that will lock from one that will not.
 
 #include <array>
+#include <cstddef>
 #include <optional>
+#include <tuple>
 
 namespace hotbed::stats {
 
-inline constexpr double kForecastStart = 1.0;     ///< gas flow before frames are fitted [s]
-inline constexpr double kForecastMemory = 15.0;   ///< the fit's forgetting time [s]
-inline constexpr double kForecastEvidence = 2.0;  ///< fitted frames before a forecast [s]
-inline constexpr double kForecastHorizon = 12.0;  ///< no forecast beyond [s]
-inline constexpr double kForecastMedian = 0.4643;
-inline constexpr double kForecastLow = 0.1245;
-inline constexpr double kForecastHigh = 1.1346;
+inline constexpr double kForecastStart = 1.0;      ///< gas flow before frames are fitted [s]
+inline constexpr double kForecastMemory = 15.0;    ///< the fit's forgetting time [s]
+inline constexpr double kForecastEvidence = 2.0;   ///< fitted frames before a forecast [s]
+inline constexpr double kForecastHorizon = 12.0;   ///< no forecast beyond [s]
+inline constexpr double kForecastMedian = 0.4643;  ///< forecast = this × r [-]
+inline constexpr double kForecastLow = 0.1245;     ///< the interval's low end = this × r [-]
+inline constexpr double kForecastHigh = 1.1346;    ///< and its high end [-]
 
 /// The fit's running state (part of the run state: checkpointed).
 struct ForecastFit {
@@ -39,10 +42,12 @@ struct ForecastFit {
   double first = -1.0;           ///< time of the first fitted frame [s]; < 0: none yet
   double last = -1.0;            ///< time of the latest [s]
 
-  static constexpr std::size_t kStateSize = 7;
+  static constexpr std::size_t kStateSize = 7;  ///< the sums, first and last
   std::array<double, kStateSize> to_array() const;
   static ForecastFit from_array(const std::array<double, kStateSize>& a);
 };
+
+static_assert(ForecastFit::kStateSize == std::tuple_size_v<decltype(ForecastFit::sums)> + 2);
 
 /// Time from the frame to the expected alarm [s], and its interval.
 struct Forecast {

@@ -3,8 +3,9 @@
 //
 //   "defluidization expected in 6.0 s of bed time (1.6–14.7 s), about 12 min at the present speed"
 //
-// The wall-clock part is the bed time times the wall seconds the run has needed per simulated
-// second so far; it is left out while that speed is not known.
+// The wall-clock part is the bed time times the wall seconds per simulated second the caller
+// knows (the live line: this run's so far; `hotbed status` and the dashboard: the server's
+// estimate of the rest); it is left out while that speed is not known.
 
 #include <optional>
 #include <string>

@@ -42,7 +42,7 @@ FrameColumn bed(std::string_view name, std::string_view field, double BedStats::
 }
 
 // A column of the defluidization forecast: NaN in a case with gas while none is made.
-FrameColumn forecast(std::string_view name, std::string_view field, double Forecast::*m) {
+FrameColumn forecast_column(std::string_view name, std::string_view field, double Forecast::*m) {
   return {name, field, false,
           [m](const FrameStats& f) -> std::optional<ColumnValue> {
             if (!f.bed) return std::nullopt;
@@ -122,9 +122,11 @@ std::vector<FrameColumn> make_columns() {
          return ColumnValue(*f.inlet_superficial_velocity);
        },
        [](FrameStats& f, ColumnValue v) { f.inlet_superficial_velocity = as_double(v); }},
-      forecast("defluidization_forecast", "defluidization_forecast_s", &Forecast::expected),
-      forecast("defluidization_forecast_low", "defluidization_forecast_low_s", &Forecast::low),
-      forecast("defluidization_forecast_high", "defluidization_forecast_high_s", &Forecast::high),
+      forecast_column("defluidization_forecast", "defluidization_forecast_s", &Forecast::expected),
+      forecast_column("defluidization_forecast_low", "defluidization_forecast_low_s",
+                      &Forecast::low),
+      forecast_column("defluidization_forecast_high", "defluidization_forecast_high_s",
+                      &Forecast::high),
   };
 }
 
