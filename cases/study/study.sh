@@ -16,7 +16,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 cases=$(dirname "$here")
 dt=4e-6  # the step of docs/paper.md §2 (convergence check against 5e-7)
 
-# name | case | overrides (after the common ones)
+# name | case | overrides (after the common ones). f110_4umf: a bed that keeps bubbling, for the
+# forecast's false warnings (docs/paper.md §7); it settles itself, so it needs no settled run.
 runs() {
   cat <<RUNS
 settled|paper_110C.json|numerics.duration_s=0
@@ -36,8 +37,6 @@ p110_frozen|paper_110C.json|FROM_SETTLED agglomerates.frozen_rotation=true
 p110_4umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=1.84
 p110_2umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=0.92 numerics.duration_s=2
 p110_5umf|paper_110C.json|FROM_SETTLED gas.inlet_superficial_velocity_m_per_s=2.3 numerics.duration_s=2
-  # A bed that keeps bubbling, for the forecast's false warnings (docs/paper.md §7): it settles
-  # itself, so it needs no settled run.
 f110_4umf|paper_110C.json|gas.inlet_superficial_velocity_m_per_s=1.84
 RUNS
   # The step convergence of §2: each seed settles itself at its own step, then 2 s of gas.
