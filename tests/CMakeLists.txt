@@ -66,6 +66,12 @@ add_test(NAME slow.umf_curve
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/umf_curve)
 set_tests_properties(slow.umf_curve PROPERTIES LABELS slow TIMEOUT 3600)
 
+# The defluidization forecast across a restart, on the demo bed made hot (about 3 minutes).
+add_test(NAME slow.forecast_restart
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/forecast_restart.py
+                 $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/forecast_restart)
+set_tests_properties(slow.forecast_restart PROPERTIES LABELS slow TIMEOUT 1800)
+
 # A shortened study on a reduced bed, settled once, then the report (a few minutes on two
 # cores): docs/paper.md.
 add_test(NAME slow.study_report
