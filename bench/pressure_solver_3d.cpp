@@ -1,4 +1,4 @@
-// The gas's pressure-correction equation on 3-D grids (issue: fully 3-D beds): what the present
+// The gas's pressure-correction equation on 3-D grids (for fully 3-D beds): what the present
 // solver, a sparse LDLᵀ factorisation in the natural ordering, costs when the grid gains a y
 // dimension, against a fill-reducing ordering and against preconditioned conjugate gradients
 // (incomplete Cholesky, Jacobi, and hypre's BoomerAMG where the build has it).
