@@ -1,5 +1,6 @@
 #include "server/stream/stream_hub.h"
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -40,6 +41,16 @@ std::optional<std::vector<JobEvent>> StreamHub::recent(const std::string& job_id
        e != recent.end() && static_cast<int>(events.size()) < limit; ++e)
     events.push_back(*e);
   return events;
+}
+
+std::vector<JobEvent> StreamHub::newest(const std::string& job_id, int limit) const {
+  std::lock_guard lock(mutex_);
+  auto it = channels_.find(job_id);
+  if (it == channels_.end() || it->second.recent.empty()) return {};
+  const std::deque<JobEvent>& recent = it->second.recent;
+  if (recent.back().seq < it->second.latest) return {};
+  const auto count = std::min<std::size_t>(recent.size(), static_cast<std::size_t>(limit));
+  return {recent.end() - static_cast<std::ptrdiff_t>(count), recent.end()};
 }
 
 void StreamHub::close(const std::string& job_id) {

@@ -37,6 +37,9 @@ class StreamHub {
   /// must be asked instead.
   std::optional<std::vector<JobEvent>> recent(const std::string& job_id, std::int64_t from_seq,
                                               int limit) const;
+  /// The newest `limit` of the recent events of `job_id` (fewer when it holds fewer), oldest
+  /// first; empty when the newest event published is not among them.
+  std::vector<JobEvent> newest(const std::string& job_id, int limit) const;
   /// The job reached a terminal state: no event follows; listeners are told once more.
   void close(const std::string& job_id);
   /// Registers `listener` for `job_id`; returns a token for unsubscribe(). The listener runs on
