@@ -35,18 +35,25 @@ def spreads(t, ratio):
     return out
 
 
+def armed_after(t, index):
+    """Whether the alarm is armed after each frame: it fires when the index rises through
+    THRESHOLD (not in the first GRACE of gas) and is re-armed once it falls below REARM."""
+    out, armed = np.ones(len(t), bool), True
+    for k, (tk, ik) in enumerate(zip(t, index)):
+        if not (np.isnan(ik) or tk < GRACE):
+            if armed and ik >= THRESHOLD:
+                armed = False
+            elif not armed and ik < REARM:
+                armed = True
+        out[k] = armed
+    return out
+
+
 def alarms(t, index):
-    """The times at which the alarm fires (rising through THRESHOLD, re-armed below REARM)."""
-    armed, fired = True, []
-    for tk, ik in zip(t, index):
-        if np.isnan(ik) or tk < GRACE:
-            continue
-        if armed and ik >= THRESHOLD:
-            fired.append(tk)
-            armed = False
-        elif not armed and ik < REARM:
-            armed = True
-    return fired
+    """The times at which the alarm fires."""
+    armed = armed_after(t, index)
+    was_armed = np.concatenate(([True], armed[:-1]))
+    return list(np.asarray(t)[was_armed & ~armed])
 
 
 def show(times):

@@ -35,7 +35,7 @@ START = 1.0  # s of gas flow before frames are fitted
 MEMORY = 15.0  # s, the fit's exponential forgetting
 EVIDENCE = 2.0  # s of fitted frames before a forecast is made
 HORIZON = 12.0  # s; no forecast beyond it
-THRESHOLD = 0.5  # stats/defluidization.h kAlarmThreshold
+THRESHOLD = alarm_from_frames.THRESHOLD  # stats/defluidization.h kAlarmThreshold
 COVERAGE = (0.1, 0.9)  # the interval's quantiles
 
 
@@ -91,26 +91,14 @@ def calibrate(runs):
     return math.exp(med), math.exp(lo), math.exp(hi)
 
 
-def armed(t, index):
-    """Whether the alarm is armed after each frame (sim/run.cpp: fired at THRESHOLD after the
-    grace, re-armed below alarm_from_frames.REARM); the engine forecasts only while it is."""
-    out, on = np.ones(len(t), bool), True
-    for k, (tk, yk) in enumerate(zip(t, index)):
-        if math.isfinite(yk) and tk >= alarm_from_frames.GRACE:
-            if on and yk >= THRESHOLD:
-                on = False
-            elif not on and yk < alarm_from_frames.REARM:
-                on = True
-        out[k] = on
-    return out
-
-
 def forecasts(run, factors):
     """(expected, low, high) after each frame, NaN beyond the horizon, without a forecast or
     while the alarm has fired."""
     med, lo, hi = factors
     expected = run["raw"] * med
-    within = np.isfinite(expected) & (expected <= HORIZON) & armed(run["t"], run["index"])
+    # As the engine: none once the alarm has fired, until it is re-armed.
+    armed = alarm_from_frames.armed_after(run["t"], run["index"])
+    within = np.isfinite(expected) & (expected <= HORIZON) & armed
     nan = np.full(len(expected), np.nan)
     return (np.where(within, expected, nan), np.where(within, run["raw"] * lo, nan),
             np.where(within, run["raw"] * hi, nan))
