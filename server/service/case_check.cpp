@@ -84,7 +84,8 @@ CaseCost estimate_cost(const params::CaseParams& p, std::int64_t particles,
   const double dt = p.numerics.dem_time_step;
   const double settle = p.settling.enabled ? p.settling.duration : 0.0;
   c.particles = particles;
-  c.cells = p.gas.enabled ? static_cast<std::int64_t>(p.gas.cells_x) * p.gas.cells_z : 0;
+  c.cells =
+      p.gas.enabled ? static_cast<std::int64_t>(p.gas.cells_x) * p.gas.cells_y * p.gas.cells_z : 0;
   c.dem_steps = saturated(static_cast<double>(steps(settle, dt)) +
                           static_cast<double>(steps(p.numerics.duration, dt)));
   c.particle_steps = saturated(static_cast<double>(c.particles) * static_cast<double>(c.dem_steps));

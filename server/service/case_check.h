@@ -22,10 +22,10 @@ namespace hotbed::server {
 // paper's bed at its step of 5e-7 s, about a year on one core at 1e7 particle-steps/s.
 // An operator sets any of them per server; 0 lifts a limit.
 struct CaseLimits {
-  std::int64_t max_particles = 1'000'000;           ///< spheres in one case [-]
-  double max_simulated_time_s = 1000.0;             ///< settling plus duration [s]
-  std::int64_t max_dem_steps = 1'000'000'000;       ///< DEM steps of settling plus duration [-]
-  std::int64_t max_cells = 1'000'000;               ///< gas cells, cells_x × cells_z [-]
+  std::int64_t max_particles = 1'000'000;      ///< spheres in one case [-]
+  double max_simulated_time_s = 1000.0;        ///< settling plus duration [s]
+  std::int64_t max_dem_steps = 1'000'000'000;  ///< DEM steps of settling plus duration [-]
+  std::int64_t max_cells = 1'000'000;          ///< gas cells, cells_x × cells_y × cells_z [-]
   std::int64_t max_output_bytes = 100'000'000'000;  ///< estimated size of a job's artifacts
   int max_queued_jobs = 10'000;  ///< jobs QUEUED at once, over every identity [-]
 };

@@ -69,7 +69,7 @@ TEST(ErgunFixedBed, PressureGradientMatchesErgunAtThreeSpeeds) {
     coupling::deposit_voidage(g, bed, f.voidage);
     f.voidage_old = f.voidage;
     // The deposited bed is uniform: every cell row inside it has ε = 1 − π/6.
-    for (int k = 0; k < 9; ++k) ASSERT_NEAR(f.voidage[g.cell(3, k)], eps, 1e-12) << "row " << k;
+    for (int k = 0; k < 9; ++k) ASSERT_NEAR(f.voidage[g.cell(3, 0, k)], eps, 1e-12) << "row " << k;
 
     coupling::DragCoupling drag(g, air.density, air.viscosity, params::DragModel::kGidaspow, 0.3);
     for (int step = 0; step < 300; ++step) {
@@ -79,12 +79,13 @@ TEST(ErgunFixedBed, PressureGradientMatchesErgunAtThreeSpeeds) {
 
     // Gradient between rows 2 and 7, well inside the bed (its top cell row is 9).
     const int i = g.nx / 2;
-    const double gradient = -(f.pressure[g.cell(i, 7)] - f.pressure[g.cell(i, 2)]) / (5.0 * g.dz());
+    const double gradient =
+        -(f.pressure[g.cell(i, 0, 7)] - f.pressure[g.cell(i, 0, 2)]) / (5.0 * g.dz());
     const double expected = ergun_gradient(eps, u, air.density, air.viscosity);
     std::printf("U = %.2f m/s: -dp/dz = %.6g Pa/m, Ergun %.6g Pa/m, ratio %.5f\n", u, gradient,
                 expected, gradient / expected);
     EXPECT_NEAR(gradient / expected, 1.0, 0.03)
         << "U = " << u << " m/s: " << gradient << " Pa/m, Ergun " << expected << " Pa/m";
-    EXPECT_NEAR(f.w[g.z_face(i, 5)], u / eps, 1e-6 * u) << "interstitial velocity in the bed";
+    EXPECT_NEAR(f.w[g.z_face(i, 0, 5)], u / eps, 1e-6 * u) << "interstitial velocity in the bed";
   }
 }

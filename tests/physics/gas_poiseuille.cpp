@@ -69,21 +69,21 @@ TEST(GasPoiseuille, DevelopedProfileAndPressureGradient) {
   for (int i = 0; i < grid.nx; ++i) {
     const double x = grid.cell_x(i);
     const double exact = 6.0 * u_in * x * (w_width - x) / (w_width * w_width);
-    profile_error = std::max(profile_error, std::abs(f.w[grid.z_face(i, k_row)] - exact));
+    profile_error = std::max(profile_error, std::abs(f.w[grid.z_face(i, 0, k_row)] - exact));
   }
   profile_error /= centre;
   // The pressure gradient between the cell rows at z ≈ 3 W and 6 W, mean over the width.
   const int k1 = 18, k2 = 36;
   double dpdz = 0.0;
   for (int i = 0; i < grid.nx; ++i) {
-    dpdz += (f.pressure[grid.cell(i, k2)] - f.pressure[grid.cell(i, k1)]) / ((k2 - k1) * dz);
+    dpdz += (f.pressure[grid.cell(i, 0, k2)] - f.pressure[grid.cell(i, 0, k1)]) / ((k2 - k1) * dz);
   }
   dpdz /= grid.nx;
   const double exact_gradient = 12.0 * fluid.viscosity * u_in / (w_width * w_width);
   const double gradient_error = std::abs(-dpdz - exact_gradient) / exact_gradient;
   double u_max = 0.0;
   for (int k = 10; k < grid.nz; ++k) {
-    for (int i = 0; i <= grid.nx; ++i) u_max = std::max(u_max, std::abs(f.u[grid.x_face(i, k)]));
+    for (int i = 0; i <= grid.nx; ++i) u_max = std::max(u_max, std::abs(f.u[grid.x_face(i, 0, k)]));
   }
 
   RecordProperty("steps", steps);

@@ -36,11 +36,11 @@ TEST(MonolayerVoidage, ASphereAtACellCentreTakesItsProjectedArea) {
   std::vector<double> eps;
   deposit_monolayer_voidage(g, p, eps);
   const double area_voidage = 1.0 - std::numbers::pi * r * r / (g.dx() * g.dz());
-  EXPECT_NEAR(eps[g.cell(3, 10)], monolayer_to_bulk_voidage(area_voidage), 1e-14);
-  EXPECT_DOUBLE_EQ(eps[g.cell(4, 10)], 1.0);
+  EXPECT_NEAR(eps[g.cell(3, 0, 10)], monolayer_to_bulk_voidage(area_voidage), 1e-14);
+  EXPECT_DOUBLE_EQ(eps[g.cell(4, 0, 10)], 1.0);
   // The slab voidage of the same sphere is the larger one: its volume over the slab is the
   // smaller share (2/3 of the projected area times r over half the plate gap).
   std::vector<double> slab;
   deposit_voidage(g, p, slab);
-  EXPECT_GT(slab[g.cell(3, 10)], area_voidage);
+  EXPECT_GT(slab[g.cell(3, 0, 10)], area_voidage);
 }

@@ -63,7 +63,7 @@ class MovingBed {
   void deposit(gas::GasField& f, int n) {
     for (int k = 0; k < g_.nz; ++k) {
       for (int i = 0; i < g_.nx; ++i) {
-        const std::size_t c = g_.cell(i, k);
+        const std::size_t c = g_.cell(i, 0, k);
         f.voidage_old[c] = f.voidage[c];
         f.voidage[c] = voidage(i, k, n);
         const double solid = 1.0 - std::max(f.voidage[c], kFloor);
@@ -112,7 +112,7 @@ TEST(GasFaceFlux, ClosesTheGasSolversContinuity) {
     EXPECT_LT(r, 1e-12) << "step " << n;
     gas_face_fluxes(f, kFloor, flux);
     for (int i = 0; i < g.nx; ++i)
-      EXPECT_NEAR(flux.z[g.z_face(i, 0)], inlet_per_cell, 1e-15 * inlet_per_cell);
+      EXPECT_NEAR(flux.z[g.z_face(i, 0, 0)], inlet_per_cell, 1e-15 * inlet_per_cell);
   }
   std::printf("continuity with the energy solver's fluxes: max |residual| / flux = %.2e\n", worst);
 }
@@ -143,7 +143,7 @@ TEST(GasEnergySolver, LedgerClosesEveryStep) {
   gas::GasField f = solver.initial_field();
   for (int k = 0; k < g.nz; ++k) {
     for (int i = 0; i < g.nx; ++i)
-      f.temperature[g.cell(i, k)] = kT0 + 3.0 * std::sin(0.3 * i) * std::cos(0.2 * k);
+      f.temperature[g.cell(i, 0, k)] = kT0 + 3.0 * std::sin(0.3 * i) * std::cos(0.2 * k);
   }
   MovingBed bed(g);
   bed.deposit(f, 0);
@@ -205,7 +205,7 @@ TEST(GasEnergySolver, HotInletFrontAdvancesFromTheDistributor) {
   const gas::MomentumExchange none(g.cells());
   const auto row_mean = [&](int k) {
     double s = 0.0;
-    for (int i = 0; i < g.nx; ++i) s += f.temperature[g.cell(i, k)];
+    for (int i = 0; i < g.nx; ++i) s += f.temperature[g.cell(i, 0, k)];
     return s / g.nx;
   };
   const double mid = 0.5 * (kT0 + kTin);

@@ -63,13 +63,13 @@ gas::GasField bed_gas(const gas::GasGrid& g, const particles::ParticleStore& p) 
   f.voidage_old = f.voidage;
   for (int k = 0; k <= g.nz; ++k) {
     for (int i = 0; i < g.nx; ++i) {
-      const double eps = std::max(f.voidage[g.cell(i, std::min(k, g.nz - 1))], kFloor);
-      f.w[g.z_face(i, k)] = 0.75 / eps;
+      const double eps = std::max(f.voidage[g.cell(i, 0, std::min(k, g.nz - 1))], kFloor);
+      f.w[g.z_face(i, 0, k)] = 0.75 / eps;
     }
   }
   for (int k = 0; k < g.nz; ++k) {
     for (int i = 0; i < g.nx; ++i)
-      f.temperature[g.cell(i, k)] = 376.0 + 14.0 * g.cell_z(k) / g.height + 0.1 * i;
+      f.temperature[g.cell(i, 0, k)] = 376.0 + 14.0 * g.cell_z(k) / g.height + 0.1 * i;
   }
   return f;
 }
@@ -124,7 +124,7 @@ TEST(HeatCoupling, FreezeEvaluatesTheCorrelationAtTheSphere) {
   // T linear in x and z: CIC interpolation is exact for it.
   for (int k = 0; k < g.nz; ++k) {
     for (int i = 0; i < g.nx; ++i)
-      f.temperature[g.cell(i, k)] = 380.0 + 100.0 * g.cell_x(i) + 20.0 * g.cell_z(k);
+      f.temperature[g.cell(i, 0, k)] = 380.0 + 100.0 * g.cell_x(i) + 20.0 * g.cell_z(k);
   }
   coupling::DragCoupling drag(g, kRho, kMu, params::DragModel::kGidaspow, kFloor);
   drag.freeze(f, p);  // U at the sphere: (0, 0, 1.5)
@@ -217,7 +217,7 @@ TEST(HeatCoupling, HeatTakenEqualsTheUptakeTheGasLoses) {
   EXPECT_EQ(c.total_heat(p), particles_take);
   // The cells above the bed (z > 4 cm + a cell) lose nothing.
   for (int k = 15; k < g.nz; ++k) {
-    for (int i = 0; i < g.nx; ++i) EXPECT_EQ(uptake[g.cell(i, k)], 0.0);
+    for (int i = 0; i < g.nx; ++i) EXPECT_EQ(uptake[g.cell(i, 0, k)], 0.0);
   }
   EXPECT_EQ(c.heat_uptake(p, 0.0), std::vector<double>(g.cells(), 0.0));
 }

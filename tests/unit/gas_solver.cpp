@@ -44,8 +44,8 @@ double max_abs(const std::vector<double>& v) {
 // ε clamped at the floor, face ε the mean of the two cells (the one cell at inlet and outlet).
 std::vector<double> continuity_residual(const GasField& f, double dt, double floor) {
   const GasGrid& g = f.grid;
-  auto eps = [&](int i, int k) { return std::max(f.voidage[g.cell(i, k)], floor); };
-  auto eps_old = [&](int i, int k) { return std::max(f.voidage_old[g.cell(i, k)], floor); };
+  auto eps = [&](int i, int k) { return std::max(f.voidage[g.cell(i, 0, k)], floor); };
+  auto eps_old = [&](int i, int k) { return std::max(f.voidage_old[g.cell(i, 0, k)], floor); };
   auto eps_x = [&](int i, int k) {
     return 0.5 * (eps(std::max(i - 1, 0), k) + eps(std::min(i, g.nx - 1), k));
   };
@@ -56,9 +56,11 @@ std::vector<double> continuity_residual(const GasField& f, double dt, double flo
   std::vector<double> r(g.cells());
   for (int k = 0; k < g.nz; ++k) {
     for (int i = 0; i < g.nx; ++i) {
-      r[g.cell(i, k)] =
-          (eps_x(i + 1, k) * f.u[g.x_face(i + 1, k)] - eps_x(i, k) * f.u[g.x_face(i, k)]) * ax +
-          (eps_z(i, k + 1) * f.w[g.z_face(i, k + 1)] - eps_z(i, k) * f.w[g.z_face(i, k)]) * az +
+      r[g.cell(i, 0, k)] =
+          (eps_x(i + 1, k) * f.u[g.x_face(i + 1, 0, k)] - eps_x(i, k) * f.u[g.x_face(i, 0, k)]) *
+              ax +
+          (eps_z(i, k + 1) * f.w[g.z_face(i, 0, k + 1)] - eps_z(i, k) * f.w[g.z_face(i, 0, k)]) *
+              az +
           (eps(i, k) - eps_old(i, k)) * g.cell_volume() / dt;
     }
   }
@@ -77,7 +79,7 @@ TEST(GasSolver, StartsFromRestIntoHydrostatics) {
   const double rho_g = air().density * 9.81;
   for (int k = 0; k < grid.nz; ++k) {
     for (int i = 0; i < grid.nx; ++i) {
-      EXPECT_NEAR(f.pressure[grid.cell(i, k)],
+      EXPECT_NEAR(f.pressure[grid.cell(i, 0, k)],
                   s.outlet_pressure + rho_g * (grid.height - grid.cell_z(k)), 1e-8);
     }
   }
@@ -117,10 +119,10 @@ TEST(GasSolver, NoSlipWallsSlowTheGasNextToThem) {
   GasField f = solver.initial_field();
   for (int n = 0; n < 200; ++n) ASSERT_TRUE(solver.step(f, MomentumExchange{}, kDt).ok());
   const int k = grid.nz / 2;
-  const double wall = f.w[grid.z_face(0, k)], centre = f.w[grid.z_face(grid.nx / 2, k)];
+  const double wall = f.w[grid.z_face(0, 0, k)], centre = f.w[grid.z_face(grid.nx / 2, 0, k)];
   EXPECT_LT(wall, u_in);
   EXPECT_GT(centre, u_in);
-  EXPECT_NEAR(wall, f.w[grid.z_face(grid.nx - 1, k)], 1e-12 * u_in) << "mirror symmetry";
+  EXPECT_NEAR(wall, f.w[grid.z_face(grid.nx - 1, 0, k)], 1e-12 * u_in) << "mirror symmetry";
 }
 
 TEST(GasSolver, ConservesMassCellByCellWhileTheVoidageChanges) {
@@ -139,7 +141,7 @@ TEST(GasSolver, ConservesMassCellByCellWhileTheVoidageChanges) {
   auto deposit = [&](int n) {
     for (int k = 0; k < grid.nz; ++k) {
       for (int i = 0; i < grid.nx; ++i) {
-        const std::size_t c = grid.cell(i, k);
+        const std::size_t c = grid.cell(i, 0, k);
         f.voidage_old[c] = f.voidage[c];
         f.voidage[c] = voidage(i, k, n);
         const double solid = 1.0 - std::max(f.voidage[c], floor);
@@ -188,8 +190,8 @@ TEST(GasSolver, PressureDropOfADragBlockIsTheDragIntegral) {
     MomentumExchange m(grid.cells());
     for (int k = 0; k < block; ++k) {
       for (int i = 0; i < grid.nx; ++i) {
-        m.coefficient[grid.cell(i, k)] = k_drag;
-        m.particle_momentum_z[grid.cell(i, k)] = k_drag * v_bar;
+        m.coefficient[grid.cell(i, 0, k)] = k_drag;
+        m.particle_momentum_z[grid.cell(i, 0, k)] = k_drag * v_bar;
       }
     }
     for (int n = 0; n < 20; ++n) ASSERT_TRUE(solver.step(f, m, kDt).ok());
@@ -278,7 +280,8 @@ TEST(GasPressureDrop, ExtrapolatesALinearPressureToTheDistributorExactly) {
   grid.nz = 5;
   GasField f(grid, 0.0, 300.0);
   for (int k = 0; k < grid.nz; ++k) {
-    for (int i = 0; i < grid.nx; ++i) f.pressure[grid.cell(i, k)] = 1000.0 - 50.0 * grid.cell_z(k);
+    for (int i = 0; i < grid.nx; ++i)
+      f.pressure[grid.cell(i, 0, k)] = 1000.0 - 50.0 * grid.cell_z(k);
   }
   EXPECT_NEAR(inlet_pressure(f), 1000.0, 1e-10);
   const GasProperties gas{2.0, 1e-5, 0.03, 1000.0};

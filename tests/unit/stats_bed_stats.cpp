@@ -47,8 +47,8 @@ TEST(BedStats, WeightPerAreaAndHeightOfAUniformColumn) {
 TEST(BedStats, BubbleFractionCountsBedCellsAboveTheThreshold) {
   gas::GasField f(small_grid(), 101325.0, 300.0);
   std::fill(f.voidage.begin(), f.voidage.end(), 0.5);
-  f.voidage[f.grid.cell(1, 0)] = 0.9;                        // a bubble in the bed
-  f.voidage[f.grid.cell(0, 3)] = 0.9;                        // above the bed: not counted
+  f.voidage[f.grid.cell(1, 0, 0)] = 0.9;                     // a bubble in the bed
+  f.voidage[f.grid.cell(0, 0, 3)] = 0.9;                     // above the bed: not counted
   EXPECT_DOUBLE_EQ(stats::bubble_fraction(f, 0.025), 0.25);  // centres 5 and 15 mm: 4 cells
   EXPECT_DOUBLE_EQ(stats::bubble_fraction(f, 0.001), 0.0);   // no cell centre below
   const auto profile = stats::voidage_profile(f);
@@ -62,14 +62,14 @@ TEST(BedStats, BubbleFractionCountsBedCellsAboveTheThreshold) {
 
 TEST(TemperatureProfiles, RowsAndTheOutletMixingCup) {
   gas::GasField f(small_grid(), 101325.0, 300.0);
-  f.temperature[f.grid.cell(0, 3)] = 310.0;
-  f.temperature[f.grid.cell(1, 3)] = 330.0;
+  f.temperature[f.grid.cell(0, 0, 3)] = 310.0;
+  f.temperature[f.grid.cell(1, 0, 3)] = 330.0;
   EXPECT_DOUBLE_EQ(stats::gas_temperature_profile(f)[3], 320.0);
   // Three times the outflow through the hotter cell: (1 · 310 + 3 · 330)/4.
-  f.w[f.grid.z_face(0, 4)] = 0.1;
-  f.w[f.grid.z_face(1, 4)] = 0.3;
+  f.w[f.grid.z_face(0, 0, 4)] = 0.1;
+  f.w[f.grid.z_face(1, 0, 4)] = 0.3;
   EXPECT_NEAR(stats::gas_outlet_temperature(f), 325.0, 1e-12);
-  f.w[f.grid.z_face(0, 4)] = f.w[f.grid.z_face(1, 4)] = 0.0;  // nothing flows: the plain mean
+  f.w[f.grid.z_face(0, 0, 4)] = f.w[f.grid.z_face(1, 0, 4)] = 0.0;  // nothing flows: the plain mean
   EXPECT_NEAR(stats::gas_outlet_temperature(f), 320.0, 1e-12);
   // Spheres at 300 + k, 4 per 10 mm row over 40 mm.
   const auto rows = stats::particle_temperature_profile(f.grid, column(16, 0.04));

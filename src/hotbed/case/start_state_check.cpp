@@ -70,6 +70,7 @@ std::vector<FieldError> check_start_state(const params::CaseParams& next,
       errors.push_back({"start_state.gas",
                         "is true but the start state (" + source_name + ") was made without gas"});
     same.same("gas.cells_x", next.gas.cells_x, source.gas.cells_x, "");
+    same.same("gas.cells_y", next.gas.cells_y, source.gas.cells_y, "");
     same.same("gas.cells_z", next.gas.cells_z, source.gas.cells_z, "");
   }
 

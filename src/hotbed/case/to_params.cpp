@@ -78,6 +78,19 @@ class Converter {
                            "; expected one of " + enum_value_names(*type));
   }
 
+  params::SideWallCondition wall_condition(const std::string& field, v1::SideWallCondition c) {
+    switch (c) {
+      case v1::SIDE_WALL_CONDITION_UNSPECIFIED:
+      case v1::SIDE_WALL_CONDITION_NO_SLIP:
+        return params::SideWallCondition::kNoSlip;
+      case v1::SIDE_WALL_CONDITION_FREE_SLIP:
+        return params::SideWallCondition::kFreeSlip;
+      default:
+        unknown_enum(field, c, v1::SideWallCondition_descriptor());
+        return params::SideWallCondition::kNoSlip;
+    }
+  }
+
   Vec3 vector(const v1::Vector3& v, const std::string& field) {
     const Vec3 out = to_vec3(v);
     check_.finite(field + ".x", out.x());
@@ -315,6 +328,7 @@ class Converter {
     HOTBED_TAKE(out.inlet_temperature, g, inlet_temperature_k);
     HOTBED_TAKE(out.inlet_velocity_ramp, g, inlet_velocity_ramp_s);
     HOTBED_TAKE(out.cells_x, g, cells_x);
+    HOTBED_TAKE(out.cells_y, g, cells_y);
     HOTBED_TAKE(out.cells_z, g, cells_z);
     switch (g.drag()) {
       case v1::DRAG_MODEL_UNSPECIFIED:
@@ -327,17 +341,8 @@ class Converter {
       default:
         unknown_enum("gas.drag", g.drag(), v1::DragModel_descriptor());
     }
-    switch (g.side_walls()) {
-      case v1::SIDE_WALL_CONDITION_UNSPECIFIED:
-      case v1::SIDE_WALL_CONDITION_NO_SLIP:
-        out.side_walls = params::SideWallCondition::kNoSlip;
-        break;
-      case v1::SIDE_WALL_CONDITION_FREE_SLIP:
-        out.side_walls = params::SideWallCondition::kFreeSlip;
-        break;
-      default:
-        unknown_enum("gas.side_walls", g.side_walls(), v1::SideWallCondition_descriptor());
-    }
+    out.side_walls = wall_condition("gas.side_walls", g.side_walls());
+    out.front_back_walls = wall_condition("gas.front_back_walls", g.front_back_walls());
     switch (g.voidage_model()) {
       case v1::VOIDAGE_MODEL_UNSPECIFIED:
       case v1::VOIDAGE_MODEL_SLAB:
@@ -362,6 +367,7 @@ class Converter {
     check_.positive("gas.inlet_temperature_k", out.inlet_temperature);
     check_.non_negative("gas.inlet_velocity_ramp_s", out.inlet_velocity_ramp);
     check_.at_least("gas.cells_x", out.cells_x, 1);
+    check_.at_least("gas.cells_y", out.cells_y, 1);
     check_.at_least("gas.cells_z", out.cells_z, 1);
     check_.in_interval("gas.voidage_floor", out.voidage_floor, 0.0, 1.0, true, true);
     check_.positive("gas.initial_temperature_k", out.initial_temperature);
@@ -603,6 +609,13 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
   gas->set_inlet_temperature_k(p.gas.inlet_temperature);
   gas->set_cells_x(p.gas.cells_x);
   gas->set_cells_z(p.gas.cells_z);
+  // Only for a 3-D grid: a case one cell thick reads back as it was written, its hash unchanged.
+  if (p.gas.cells_y != 1) {
+    gas->set_cells_y(p.gas.cells_y);
+    gas->set_front_back_walls(p.gas.front_back_walls == params::SideWallCondition::kFreeSlip
+                                  ? v1::SIDE_WALL_CONDITION_FREE_SLIP
+                                  : v1::SIDE_WALL_CONDITION_NO_SLIP);
+  }
   gas->set_drag(p.gas.drag == params::DragModel::kHuilinGidaspow ? v1::DRAG_MODEL_HUILIN_GIDASPOW
                                                                  : v1::DRAG_MODEL_GIDASPOW);
   gas->set_side_walls(p.gas.side_walls == params::SideWallCondition::kFreeSlip

@@ -11,10 +11,8 @@ DragCoupling::DragCoupling(const gas::GasGrid& grid, double gas_density, double 
       gamma_kernel_(drag_model_entry(model).beta_per_solid_fraction) {}
 
 bool DragCoupling::compatible(const gas::GasField& gas) const {
-  return gas.grid.nx == grid_.nx && gas.grid.nz == grid_.nz && gas.grid.width == grid_.width &&
-         gas.grid.height == grid_.height && gas.grid.thickness == grid_.thickness &&
-         gas.u.size() == grid_.x_faces() && gas.w.size() == grid_.z_faces() &&
-         gas.voidage.size() == grid_.cells();
+  return gas.grid == grid_ && gas.u.size() == grid_.x_faces() && gas.v.size() == grid_.y_faces() &&
+         gas.w.size() == grid_.z_faces() && gas.voidage.size() == grid_.cells();
 }
 
 void DragCoupling::freeze(const gas::GasField& gas, particles::ParticleStore& p) const {
@@ -26,13 +24,13 @@ void DragCoupling::freeze(const gas::GasField& gas, particles::ParticleStore& p)
     const Vec3& x = p.position[i];
     const double r = p.radius[i];
     p.velocity_sum[i] = Vec3::Zero();
-    p.gas_velocity[i] = interpolate_gas_velocity(gas, x.x(), x.z());
+    p.gas_velocity[i] = interpolate_gas_velocity(gas, x);
     if (!(r > 0.0) || above_gas(grid_, x.z())) {  // no volume or no gas: no drag
       p.drag_coefficient[i] = 0.0;
       continue;
     }
-    const double eps = drag_voidage(interpolate_cell_field(grid_, gas.voidage, x.x(), x.z()),
-                                    params_.voidage_floor);
+    const double eps =
+        drag_voidage(interpolate_cell_field(grid_, gas.voidage, x), params_.voidage_floor);
     const double slip = (p.gas_velocity[i] - p.velocity[i]).norm();
     p.drag_coefficient[i] = gamma_kernel_(eps, slip, 2.0 * r, rho, mu) * sphere_volume(r);
   }
@@ -56,12 +54,13 @@ gas::MomentumExchange DragCoupling::exchange(const particles::ParticleStore& p,
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.position[i];
     const Vec3 v = interval > 0.0 ? Vec3(inv_t * p.velocity_sum[i]) : p.velocity[i];
-    const CellWeights w = deposit_weights(grid_, x.x(), x.z());
-    for (int j = 0; j < 4; ++j) {
+    const CellWeights w = deposit_weights(grid_, x);
+    for (int j = 0; j < w.count; ++j) {
       const auto c = static_cast<std::size_t>(w.cell[j]);
       const double k = w.weight[j] * p.drag_coefficient[i] * inv_vc;
       e.coefficient[c] += k;
       e.particle_momentum_x[c] += k * v.x();
+      e.particle_momentum_y[c] += k * v.y();
       e.particle_momentum_z[c] += k * v.z();
     }
   }

@@ -3,7 +3,7 @@
 //
 // At each CFD step, once the gas is solved, freeze() evaluates for every sphere i (free or a
 // member of an agglomerate, with its own velocity V_i = V + ω × d_k kept in the store):
-//   U_i = gas velocity at x_i (bilinear from the faces),  ε_i = Σ_c w_ic ε_c  (CIC weights),
+//   U_i = gas velocity at x_i (trilinear from the faces),  ε_i = Σ_c w_ic ε_c  (CIC weights),
 //   ε clamped to [voidage_floor, 1] (drag_model.h),  γ_i = β_i/(1−ε_i)  (cancelled form),
 //   c_i = γ_i V_p,i                                    the drag coefficient  [kg/s]
 // and keeps U_i and c_i in the particle store. Each DEM sub-step of that CFD step then adds
@@ -12,13 +12,14 @@
 // to resolve the drag time m/c), and sums V_i Δt for the reaction. At the next CFD step the gas
 // receives, per cell c with the same weights w_ic,
 //   K_c  = Σ_i w_ic c_i / V_c                            [kg/(m³ s)]
-//   KV_c = Σ_i w_ic c_i V̄_i / V_c,  V̄_i = Σ V_i Δt / T  (x and z)   [kg/(m² s²)]
+//   KV_c = Σ_i w_ic c_i V̄_i / V_c,  V̄_i = Σ V_i Δt / T  (x, y, z)   [kg/(m² s²)]
 // for the implicit gas predictor F_c = K_c (u − V̄_c): the reaction to the drag the spheres
 // felt, averaged over the sub-steps. Holding c_i and U_i for one CFD step (1e-4 s, while a
 // sphere moves a few % of a cell and its slip changes little) is the usual CFD-DEM practice;
 // it also keeps the per-sub-step work to a multiply-add per sphere.
-// The y component of f_i (the gas has no y velocity; U_y = 0) damps motion across the
-// thickness; its reaction goes to the front and back plates, the 2-D gas has no y momentum.
+// On a grid one cell thick the gas has no y velocity (U_y = 0): the y component of f_i damps
+// motion across the thickness and its reaction goes to the front and back plates, which hold
+// the gas's y momentum at zero. More than one cell thick, the gas takes it (K V̄_y).
 //
 // The frozen values live in ParticleStore (drag_coefficient, gas_velocity, velocity_sum), so
 // they move with the spheres when the engine reorders them and are part of the checkpoint.

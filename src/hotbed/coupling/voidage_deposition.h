@@ -1,29 +1,34 @@
 #pragma once
-// Cloud-in-cell (bilinear, x–z) transfer between particles and the gas grid (PHYSICS.md §3;
+// Cloud-in-cell (trilinear) transfer between particles and the gas grid (PHYSICS.md §3;
 // Hockney & Eastwood 1988, §5-3, "CIC" weighting).
 //
-// Deposition onto cell centres x_i = (i+½) dx, z_k = (k+½) dz. For a point (x, z):
-//   s = x/dx − ½,  i0 = ⌊s⌋,  f = s − i0;   weights (1−f) at i0, f at i0+1   (same in z)
-//   the four cells (i0,k0), (i0+1,k0), (i0,k0+1), (i0+1,k0+1) get the products of the 1-D
-//   weights, in that order.
-// Near the side walls, the distributor and the top, a neighbour i0 = −1 or i0+1 = nx (k alike)
+// Deposition onto cell centres x_i = (i+½) dx, y_j = (j+½) dy, z_k = (k+½) dz. For a point x:
+//   s = x/dx − ½,  i0 = ⌊s⌋,  f = s − i0;   weights (1−f) at i0, f at i0+1   (same in y, z)
+//   the cells (i0|i0+1, j0|j0+1, k0|k0+1) get the products of the 1-D weights: the kernel is a
+//   cube of one cell's size centred on the sphere, so its support is two cells wide in each
+//   direction and a sphere's volume reaches the cells within one cell of its centre. A grid
+//   one cell thick (ny = 1) has the y weight 1 on its one layer: four cells, bilinear in x–z.
+// Near the walls, the distributor and the top, a neighbour i0 = −1 or i0+1 = nx (j, k alike)
 // would lie outside the domain: its weight folds back onto the boundary cell (the index is
 // clamped), so the weights always sum to 1 and the deposited volume is conserved. A point
 // outside the domain is first clamped onto its boundary (a NaN coordinate goes to the far
 // boundary; std::fmin/fmax semantics), so every index is valid.
 //
-// Voidage:   ε_c = max(0, 1 − Σ_p w_pc V_p / V_c),  V_p = 4/3 π r_p³ [m³],  V_c = dx dz thickness
+// Voidage:   ε_c = max(0, 1 − Σ_p w_pc V_p / V_c),  V_p = 4/3 π r_p³ [m³],  V_c = dx dy dz
 //   [m³]; members of agglomerates are deposited as their own spheres. ε may fall below 0.3 in
-//   an overpacked cell (the gas solver clamps to its floor) but never below 0.
+//   an overpacked cell (the gas solver clamps to its floor) but never below 0. A sphere's
+//   volume is a fraction (π/6)(d/h)³ of a cube of side h: the case validator refuses a grid
+//   more than one cell thick whose cells are under 1.5 sphere diameters (params/validate.cpp),
+//   where one sphere would fill over 15 % of a cell.
 // A sphere whose centre is above the outlet (z > height) has left the gas: it deposits nothing,
 // and the couplings give it no drag and no heat exchange (sim/elutriation.h removes it).
 //
-// Interpolation to a point uses the same weights: φ(x, z) = Σ_j w_j φ_cj. It is exact for a
-// field linear in x and z between the outermost cell centres, constant beyond them.
+// Interpolation to a point uses the same weights: φ(x) = Σ_j w_j φ_cj. It is exact for a
+// field linear in x, y and z between the outermost cell centres, constant beyond them.
 //
-// Gas velocity at a point: bilinear from the staggered faces, u from the x-faces
-// (i dx, (k+½) dz), i = 0…nx, and w from the z-faces ((i+½) dx, k dz), k = 0…nz; the wall and
-// inlet/outlet faces are part of the data (u = 0 at no-slip side walls). Across the direction
+// Gas velocity at a point: trilinear from the staggered faces, u from the x-faces
+// (i dx, (j+½) dy, (k+½) dz), v from the y-faces and w from the z-faces alike; the wall and
+// inlet/outlet faces are part of the data (u = 0 at no-slip side walls). Across the directions
 // in which a face family is offset by half a cell the weights fold as for cell centres.
 
 #include <array>
@@ -40,11 +45,12 @@
 
 namespace hotbed::coupling {
 
-/// The four cells a point deposits into (indices may repeat near the boundaries) and their
-/// weights [-], which sum to 1.
+/// The cells a point deposits into (the first `count`: 4 on a grid one cell thick, else 8;
+/// indices may repeat near the boundaries) and their weights [-], which sum to 1.
 struct CellWeights {
-  std::array<std::int32_t, 4> cell;
-  std::array<double, 4> weight;
+  std::array<std::int32_t, 8> cell;
+  std::array<double, 8> weight;
+  int count = 4;
 };
 
 /// 1-D linear weights: node j0 gets 1 − f, node j1 gets f (j1 = j0 where a neighbour folded).
@@ -78,8 +84,8 @@ inline LinearWeights1D linear_weights_1d(double coordinate, double h, int n, dou
 /// True when height z [m] lies above the grid's outlet, outside the gas.
 inline bool above_gas(const gas::GasGrid& g, double z) { return above_outlet(z, g.height); }
 
-/// CIC weights of the point (x, z) [m] onto the cell centres of `g`.
-CellWeights deposit_weights(const gas::GasGrid& g, double x, double z);
+/// CIC weights of the point `x` [m] onto the cell centres of `g` (y unused one cell thick).
+CellWeights deposit_weights(const gas::GasGrid& g, const Vec3& x);
 
 /// Σ_p w_pc q(r_p) per cell (the grid's cell order) over the spheres of `p` below the outlet,
 /// q = `per_sphere(radius)`: a volume for the slab voidage, an area for the monolayer's.
@@ -91,8 +97,8 @@ std::vector<double> deposit_per_cell(const gas::GasGrid& g, const particles::Par
   for (std::size_t n = 0; n < p.size(); ++n) {
     if (above_gas(g, p.position[n].z())) continue;
     const double q = per_sphere(p.radius[n]);
-    const CellWeights c = deposit_weights(g, p.position[n].x(), p.position[n].z());
-    for (int j = 0; j < 4; ++j) sum[static_cast<std::size_t>(c.cell[j])] += c.weight[j] * q;
+    const CellWeights c = deposit_weights(g, p.position[n]);
+    for (int j = 0; j < c.count; ++j) sum[static_cast<std::size_t>(c.cell[j])] += c.weight[j] * q;
   }
   return sum;
 }
@@ -101,13 +107,14 @@ std::vector<double> deposit_per_cell(const gas::GasGrid& g, const particles::Par
 void deposit_voidage(const gas::GasGrid& g, const particles::ParticleStore& p,
                      std::vector<double>& voidage);
 
-/// Bilinear value at (x, z) [m] of a cell-centred field (g.cells() values).
+/// Trilinear value at `x` [m] of a cell-centred field (g.cells() values).
 double interpolate_cell_field(const gas::GasGrid& g, const std::vector<double>& cell_values,
-                              double x, double z);
+                              const Vec3& x);
 
-/// Interstitial gas velocity (u, 0, w) [m/s] at (x, z) [m], bilinear from the staggered faces
-/// of `f` (u on x-faces, w on z-faces); the point is clamped into the domain.
-Vec3 interpolate_gas_velocity(const gas::GasField& f, double x, double z);
+/// Interstitial gas velocity (u, v, w) [m/s] at `x` [m], trilinear from the staggered faces
+/// of `f` (u on x-faces, v on y-faces, w on z-faces; v = 0 one cell thick); the point is
+/// clamped into the domain.
+Vec3 interpolate_gas_velocity(const gas::GasField& f, const Vec3& x);
 
 /// Volume of a sphere of radius r [m]: 4/3 π r³ [m³].
 inline double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }

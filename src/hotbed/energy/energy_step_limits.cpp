@@ -13,7 +13,8 @@ namespace hotbed::energy {
 Status check_time_step(const params::CaseParams& params) {
   const params::GasParams& gp = params.gas;
   const double dt = params.numerics.cfd_time_step;
-  if (!gp.enabled || !params.energy.enabled || gp.cells_x < 1 || gp.cells_z < 1) return {};
+  if (!gp.enabled || !params.energy.enabled || gp.cells_x < 1 || gp.cells_y < 1 || gp.cells_z < 1)
+    return {};
   const gas::GasGrid grid = gas::GasGrid::of(params);
   const double dx = grid.dx(), dz = grid.dz();
   const gas::GasProperties gas = gas::gas_properties(gp);
@@ -22,7 +23,10 @@ Status check_time_step(const params::CaseParams& params) {
       !std::isfinite(alpha)) {
     return {};
   }
-  const double per_dt = thermal_diffusion_number(alpha, 1.0, dx, dz);
+  // More than one cell thick, the gas conducts in y too.
+  const double dy = grid.dy();
+  const double per_dt =
+      thermal_diffusion_number(alpha, 1.0, dx, dz) + (grid.three_d() ? alpha / (dy * dy) : 0.0);
   if (per_dt * dt <= kMaxThermalDiffusion) return {};
   const std::vector<FieldError> errors{
       {"numerics.cfd_time_step_s",

@@ -4,6 +4,7 @@
 // the conduction adds
 //
 //   D_T = α Δt (1/dx² + 1/dz²) ≤ ½,   α = k/(ρ cp)   thermal diffusivity of the gas [m²/s]
+//   (+ α Δt/dy² on a grid more than one cell thick)
 //
 // (the positivity bound of the explicit 5-point scheme for a uniform ε; with ε varying between
 // cells the bound is sharper by up to max ε_f/ε_c). The paper case: α = 1.75e-5 m²/s,

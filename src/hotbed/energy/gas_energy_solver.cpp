@@ -39,10 +39,7 @@ GasEnergySolver::GasEnergySolver(const gas::GasGrid& grid, double gas_density,
       voidage_floor_(voidage_floor),
       rate_(grid.cells(), 0.0),
       t_next_(grid.cells(), 0.0) {
-  flux_.eps_x.resize(grid.x_faces());
-  flux_.eps_z.resize(grid.z_faces());
-  flux_.x.resize(grid.x_faces());
-  flux_.z.resize(grid.z_faces());
+  flux_.resize(grid);
 }
 
 double GasEnergySolver::gas_enthalpy(const gas::GasField& f) const {
@@ -55,19 +52,19 @@ double GasEnergySolver::gas_enthalpy(const gas::GasField& f) const {
 
 Status GasEnergySolver::step(gas::GasField& f, const std::vector<double>& uptake, double dt) {
   const gas::GasGrid& g = grid_;
-  if (g.nx < 1 || g.nz < 1) {
-    return Error{"gas grid must have at least one cell in x and z, got " + std::to_string(g.nx) +
-                 " x " + std::to_string(g.nz)};
+  const std::string cells =
+      std::to_string(g.nx) + " x " + std::to_string(g.ny) + " x " + std::to_string(g.nz);
+  if (g.nx < 1 || g.ny < 1 || g.nz < 1) {
+    return Error{"gas grid must have at least one cell in x, y and z, got " + cells};
   }
   if (!(dt > 0.0) || !std::isfinite(dt)) {
     return Error{"gas energy time step must be positive and finite, got " +
                  params::format_number(dt)};
   }
-  if (f.grid != g || f.u.size() != g.x_faces() || f.w.size() != g.z_faces() ||
-      f.voidage.size() != g.cells() || f.voidage_old.size() != g.cells() ||
-      f.temperature.size() != g.cells()) {
-    return Error{"gas field does not match the energy solver's grid of " + std::to_string(g.nx) +
-                 " x " + std::to_string(g.nz) + " cells"};
+  if (f.grid != g || f.u.size() != g.x_faces() || f.v.size() != g.y_faces() ||
+      f.w.size() != g.z_faces() || f.voidage.size() != g.cells() ||
+      f.voidage_old.size() != g.cells() || f.temperature.size() != g.cells()) {
+    return Error{"gas field does not match the energy solver's grid of " + cells + " cells"};
   }
   const bool particles = !uptake.empty();
   if (particles && uptake.size() != g.cells()) {
@@ -76,13 +73,14 @@ Status GasEnergySolver::step(gas::GasField& f, const std::vector<double>& uptake
   }
 
   gas_face_fluxes(f, voidage_floor_, flux_);
-  const double area_x = g.dz() * g.thickness, area_z = g.dx() * g.thickness;
+  const double area_x = g.dz() * g.dy(), area_y = g.dx() * g.dz(), area_z = g.dx() * g.dy();
   const double inlet_flux = inlet_velocity_ * area_z;  // U A_z per bottom face [m³/s]
-  for (int i = 0; i < g.nx; ++i) {
-    const double fz = flux_.z[g.z_face(i, 0)];
+  const std::size_t layer = g.layer_cells();           // z-faces and cells of one layer
+  for (std::size_t c = 0; c < layer; ++c) {
+    const double fz = flux_.z[c];
     if (!(std::abs(fz - inlet_flux) <= kInletTolerance * std::abs(inlet_flux))) {
       return Error{"gas field's inlet flux ε_f w A = " + params::format_number(fz) +
-                   " m³/s at face " + std::to_string(i) +
+                   " m³/s at face " + std::to_string(c) +
                    " is not U A = " + params::format_number(inlet_flux) + " m³/s (U = " +
                    params::format_number(inlet_velocity_) + " m/s): not a step of this inlet"};
     }
@@ -90,40 +88,54 @@ Status GasEnergySolver::step(gas::GasField& f, const std::vector<double>& uptake
 
   const std::vector<double>& t = f.temperature;
   const double rc = rho_cp_, k = conductivity_;
-  const double gx = k * area_x / g.dx(), gz = k * area_z / g.dz();  // ε_f-free conductances [W/K]
+  // ε_f-free conductances [W/K]
+  const double gx = k * area_x / g.dx(), gy = k * area_y / g.dy(), gz = k * area_z / g.dz();
   std::fill(rate_.begin(), rate_.end(), 0.0);
-  // Interior x-faces: a = (i−1, k) on the −x side, b = (i, k) on the +x side. Φ [W] along +x.
+  // Φ [W] from cell a to cell b through a face of volume flux F (a → b positive), upwind.
+  const auto exchange = [&](std::size_t a, std::size_t b, double flux, double eps_f,
+                            double conductance) {
+    const double t_up = flux > 0.0 ? t[a] : t[b];
+    const double phi = rc * flux * t_up - eps_f * conductance * (t[b] - t[a]);
+    rate_[a] -= phi;
+    rate_[b] += phi;
+  };
+  // Interior x-faces: a = (i−1, j, k) on the −x side, b = (i, j, k) on the +x side.
   for (int kk = 0; kk < g.nz; ++kk) {
-    for (int i = 1; i < g.nx; ++i) {
-      const std::size_t fu = g.x_face(i, kk);
-      const std::size_t a = g.cell(i - 1, kk), b = g.cell(i, kk);
-      const double flux = flux_.x[fu];
-      const double t_up = flux > 0.0 ? t[a] : t[b];
-      const double phi = rc * flux * t_up - flux_.eps_x[fu] * gx * (t[b] - t[a]);
-      rate_[a] -= phi;
-      rate_[b] += phi;
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 1; i < g.nx; ++i) {
+        const std::size_t fu = g.x_face(i, j, kk);
+        exchange(g.cell(i - 1, j, kk), g.cell(i, j, kk), flux_.x[fu], flux_.eps_x[fu], gx);
+      }
     }
   }
-  // Interior z-faces: a = (i, k−1) below, b = (i, k) above. Φ [W] along +z.
+  // Interior y-faces (none one cell thick): a = (i, j−1, k) in front, b = (i, j, k) behind.
+  for (int kk = 0; kk < g.nz; ++kk) {
+    for (int j = 1; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t fv = g.y_face(i, j, kk);
+        exchange(g.cell(i, j - 1, kk), g.cell(i, j, kk), flux_.y[fv], flux_.eps_y[fv], gy);
+      }
+    }
+  }
+  // Interior z-faces: a = (i, j, k−1) below, b = (i, j, k) above.
   for (int kk = 1; kk < g.nz; ++kk) {
-    for (int i = 0; i < g.nx; ++i) {
-      const std::size_t fw = g.z_face(i, kk);
-      const std::size_t a = g.cell(i, kk - 1), b = g.cell(i, kk);
-      const double flux = flux_.z[fw];
-      const double t_up = flux > 0.0 ? t[a] : t[b];
-      const double phi = rc * flux * t_up - flux_.eps_z[fw] * gz * (t[b] - t[a]);
-      rate_[a] -= phi;
-      rate_[b] += phi;
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t fw = g.z_face(i, j, kk);
+        exchange(g.cell(i, j, kk - 1), g.cell(i, j, kk), flux_.z[fw], flux_.eps_z[fw], gz);
+      }
     }
   }
   EnergyLedger step_ledger;
-  // Inlet: U A_z at T_in into the bottom row; outlet: the top row's T with the signed flux.
+  // Inlet: U A_z at T_in into the bottom layer; outlet: the top layer's T with the signed flux.
   const double phi_in = rc * inlet_flux * inlet_temperature_;
-  for (int i = 0; i < g.nx; ++i) {
-    rate_[g.cell(i, 0)] += phi_in;
+  const std::size_t top_layer = layer * static_cast<std::size_t>(g.nz - 1);
+  const std::size_t outlet_faces = layer * static_cast<std::size_t>(g.nz);
+  for (std::size_t c = 0; c < layer; ++c) {
+    rate_[c] += phi_in;
     step_ledger.inflow_j += phi_in * dt;
-    const std::size_t top = g.cell(i, g.nz - 1);
-    const double phi_out = rc * flux_.z[g.z_face(i, g.nz)] * t[top];
+    const std::size_t top = top_layer + c;
+    const double phi_out = rc * flux_.z[outlet_faces + c] * t[top];
     rate_[top] -= phi_out;
     step_ledger.outflow_j += phi_out * dt;
   }

@@ -15,7 +15,7 @@
 //       = − Σ_f ρ cp F_f T_up,f  +  Σ_f ε_f k A_f (T_nb − T_c)/h_f  −  S_c V
 //
 //   F_f = ε_f u_f A_f the gas solver's volume flux out of c [m³/s] (gas_face_flux.h), T_up the
-//   temperature of the cell it comes from; h_f = dx or dz, ε_f the same face voidage. All
+//   temperature of the cell it comes from; h_f = dx, dy or dz, ε_f the same face voidage. All
 //   terms on the right use Tⁿ. Because the fluxes satisfy the gas step's discrete continuity
 //   Σ_f F_f + (ε^{n+1} − ε^n) V/Δt = 0, a uniform T (with T_in equal to it and S = 0) stays
 //   uniform, and because each face flux leaves one cell and enters the other, the total
@@ -28,6 +28,7 @@
 //   outlet (z-face k = nz)   upwind: outflow carries the top cell's T; an inflowing face also
 //                            brings the top cell's T (zero gradient); no conduction
 //   side walls (x = 0, W)    adiabatic, impermeable (u = 0): no flux
+//   front and back (y = 0, t) adiabatic, impermeable (v = 0): no flux
 //
 // Energy ledger: step() adds inflow Σ ρ cp U A_z T_in Δt, outflow Σ ρ cp F T_top Δt (signed;
 // a backflow counts negative) and to_particles Σ_c S_c V Δt, so that with
@@ -36,14 +37,14 @@
 //   H^{n+1} − H^n = inflow − outflow − to_particles           to round-off, every step.
 //
 // Use: call step() AFTER GasSolver::step() on the same field, with the same voidage (ε^{n+1})
-// and voidage_old (ε^n) and the new u, w (the fluxes that satisfy that step's continuity).
+// and voidage_old (ε^n) and the new u, v, w (the fluxes that satisfy that step's continuity).
 // H^n is gas_enthalpy() of the field after the previous step (when voidage_old of this step
 // is voidage of the previous, as the engine sets it).
 //
 // Stability (explicit): upwind needs the CFL number of the gas (gas_step_limits.h, ≤ 1);
-// conduction needs α Δt (1/dx² + 1/dz²) ≤ ½, α = k/(ρ cp) (energy_step_limits.h). For a
-// strongly non-uniform ε the diffusion bound is sharper by up to max ε_f/ε_c.
-// Validity: constant gas properties (PHYSICS.md §1), no viscous heating or pressure work
+// conduction needs α Δt (1/dx² + 1/dz², + 1/dy² more than one cell thick) ≤ ½, α = k/(ρ cp)
+// (energy_step_limits.h). For a strongly non-uniform ε the diffusion bound is sharper by up to max
+// ε_f/ε_c. Validity: constant gas properties (PHYSICS.md §1), no viscous heating or pressure work
 // (low Mach), no radiation, walls adiabatic (PHYSICS.md §4). First order in space and time.
 
 #include <vector>

@@ -49,10 +49,8 @@ double HeatCoupling::heat_capacity_of(int material) const {
 }
 
 bool HeatCoupling::compatible(const gas::GasField& gas, const particles::ParticleStore& p) const {
-  const bool grid_ok =
-      gas.grid.nx == grid_.nx && gas.grid.nz == grid_.nz && gas.grid.width == grid_.width &&
-      gas.grid.height == grid_.height && gas.grid.thickness == grid_.thickness &&
-      gas.voidage.size() == grid_.cells() && gas.temperature.size() == grid_.cells();
+  const bool grid_ok = gas.grid == grid_ && gas.voidage.size() == grid_.cells() &&
+                       gas.temperature.size() == grid_.cells();
   if (!grid_ok) return false;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!(heat_capacity_of(p.material[i]) > 0.0)) return false;
@@ -70,7 +68,7 @@ void HeatCoupling::freeze(const gas::GasField& gas, particles::ParticleStore& p)
     const Vec3& x = p.position[i];
     const double d = 2.0 * p.radius[i];
     p.heat_sum[i] = 0.0;
-    p.gas_temperature[i] = coupling::interpolate_cell_field(grid_, gas.temperature, x.x(), x.z());
+    p.gas_temperature[i] = coupling::interpolate_cell_field(grid_, gas.temperature, x);
     // No surface, no heat capacity or no gas around it: no exchange.
     if (!(d > 0.0) || !(heat_capacity_of(p.material[i]) > 0.0) ||
         coupling::above_gas(grid_, x.z())) {
@@ -78,7 +76,7 @@ void HeatCoupling::freeze(const gas::GasField& gas, particles::ParticleStore& p)
       return;
     }
     const double eps = coupling::drag_voidage(
-        coupling::interpolate_cell_field(grid_, gas.voidage, x.x(), x.z()), params_.voidage_floor);
+        coupling::interpolate_cell_field(grid_, gas.voidage, x), params_.voidage_floor);
     const double slip = (p.gas_velocity[i] - p.velocity[i]).norm();
     const double nu = nusselt_(eps, heat_reynolds(eps, slip, d, rho, mu), prandtl_);
     p.heat_coefficient[i] = sphere_conductance(nu, k, d);
@@ -111,8 +109,8 @@ std::vector<double> HeatCoupling::heat_uptake(const particles::ParticleStore& p,
   if (!(interval > 0.0)) return uptake;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.position[i];
-    const coupling::CellWeights w = coupling::deposit_weights(grid_, x.x(), x.z());
-    for (int j = 0; j < 4; ++j)
+    const coupling::CellWeights w = coupling::deposit_weights(grid_, x);
+    for (int j = 0; j < w.count; ++j)
       uptake[static_cast<std::size_t>(w.cell[j])] += w.weight[j] * p.heat_sum[i];
   }
   const double scale = 1.0 / (grid_.cell_volume() * interval);

@@ -1,7 +1,8 @@
 #pragma once
 // The evolving state of the gas on a GasGrid (everything the checkpoint must hold).
 //
-//   u, w       interstitial gas velocity on x- and z-faces [m/s]
+//   u, v, w    interstitial gas velocity on x-, y- and z-faces [m/s] (v = 0 on a grid one cell
+//              thick, whose y-faces are all plates)
 //   pressure   at cell centres [Pa], absolute (outlet pressure at the top face)
 //   voidage    ε at cell centres [-], as deposited from the particles (not clamped)
 //   voidage_old  ε of the previous gas step, for ∂ε/∂t in the continuity equation
@@ -22,6 +23,7 @@ inline double solver_voidage(double eps, double voidage_floor) {
 struct GasField {
   GasGrid grid;
   std::vector<double> u;
+  std::vector<double> v;
   std::vector<double> w;
   std::vector<double> pressure;
   std::vector<double> voidage;
@@ -33,6 +35,7 @@ struct GasField {
   GasField(const GasGrid& g, double pressure_pa, double temperature_k)
       : grid(g),
         u(g.x_faces(), 0.0),
+        v(g.y_faces(), 0.0),
         w(g.z_faces(), 0.0),
         pressure(g.cells(), pressure_pa),
         voidage(g.cells(), 1.0),
@@ -42,15 +45,19 @@ struct GasField {
 
 /// The particles' drag on the gas, per cell, for the implicit momentum predictor:
 /// F = K (u − V̄) with K = Σ_i w_ic β_i V_p,i / ((1 − ε_i) V_c)  [kg/(m³ s)] and
-/// K V̄ = Σ_i w_ic β_i V_p,i V_i / ((1 − ε_i) V_c) [N/m³ per (m/s)·(m/s)] in x and z
+/// K V̄ = Σ_i w_ic β_i V_p,i V_i / ((1 − ε_i) V_c) [N/m³ per (m/s)·(m/s)] in x, y and z
 /// (w_ic the particle's deposition weights). All zeros: no particles.
 struct MomentumExchange {
   std::vector<double> coefficient;          ///< K per cell [kg/(m³ s)]
   std::vector<double> particle_momentum_x;  ///< K V̄_x per cell [kg/(m² s²)]
+  std::vector<double> particle_momentum_y;  ///< K V̄_y per cell [kg/(m² s²)]
   std::vector<double> particle_momentum_z;  ///< K V̄_z per cell [kg/(m² s²)]
 
   explicit MomentumExchange(std::size_t cells = 0)
-      : coefficient(cells, 0.0), particle_momentum_x(cells, 0.0), particle_momentum_z(cells, 0.0) {}
+      : coefficient(cells, 0.0),
+        particle_momentum_x(cells, 0.0),
+        particle_momentum_y(cells, 0.0),
+        particle_momentum_z(cells, 0.0) {}
 };
 
 }  // namespace hotbed::gas

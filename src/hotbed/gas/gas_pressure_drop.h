@@ -1,7 +1,7 @@
 #pragma once
 // The bed pressure drop reported by the gas phase (PHYSICS.md §3).
 //
-//   p(z = 0)  inlet pressure [Pa]: the mean over the bottom row of cells of the pressure
+//   p(z = 0)  inlet pressure [Pa]: the mean over the bottom layer of cells of the pressure
 //             extrapolated linearly from the two lowest cell centres to the distributor,
 //             p0 + (p0 − p1)/2 (p0 alone when the grid is one cell high)
 //   ΔP = p(z = 0) − p_out + ρ_g g_z H   [Pa], g_z < 0: net of the gas head ρ_g |g| H

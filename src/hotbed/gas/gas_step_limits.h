@@ -2,9 +2,11 @@
 // Stability numbers of the explicit parts of the gas step (gas_solver.h): advection and viscous
 // terms are explicit, the drag and the pressure are implicit, so only these two limit Δt [s].
 //
-//   CFL        C = max over cells of (|u| Δt/dx + |w| Δt/dz)      ≤ 1
-//                  (|u|, |w| the larger of the cell's two face values [m/s])
-//   diffusion  D = ν Δt (1/dx² + 1/dz²),  ν = μ/ρ [m²/s]           ≤ ½
+//   CFL        C = max over cells of (|u| Δt/dx + |v| Δt/dy + |w| Δt/dz)      ≤ 1
+//                  (|u|, |v|, |w| the larger of the cell's two face values [m/s])
+//   diffusion  D = ν Δt (1/dx² + 1/dy² + 1/dz²),  ν = μ/ρ [m²/s]           ≤ ½
+//                  (1/dy² only for a grid more than one cell thick: one cell thick, the
+//                  plates exert no friction and nothing diffuses in y)
 //
 // check_time_step() applies both to a case before it runs: D with the case's gas properties and
 // C for the worst interstitial velocity it expects, U/ε_floor through the vertical faces

@@ -181,13 +181,18 @@ Status ResultsWriter::reload(std::int64_t frames, std::int64_t snapshots,
     if (file_.exists(group + "/gas/voidage")) {
       auto nx = file_.read_attribute<std::int64_t>(group + "/gas", "nx");
       auto nz = file_.read_attribute<std::int64_t>(group + "/gas", "nz");
+      // Files written before the grid had a y dimension lack ny: one cell thick.
+      const bool has_ny = file_.has_attribute(group + "/gas", "ny");
+      auto ny = has_ny ? file_.read_attribute<std::int64_t>(group + "/gas", "ny")
+                       : Result<std::int64_t>(std::int64_t{1});
       auto width = file_.read_attribute<double>(group + "/gas", "width");
       auto thickness = file_.read_attribute<double>(group + "/gas", "thickness");
       auto height = file_.read_attribute<double>(group + "/gas", "height");
-      if (!nx.ok() || !nz.ok() || !width.ok() || !thickness.ok() || !height.ok())
+      if (!nx.ok() || !ny.ok() || !nz.ok() || !width.ok() || !thickness.ok() || !height.ok())
         return error(group + "/gas",
-                     "lacks its grid attributes (nx, nz, width, thickness, height)");
-      gas = {static_cast<int>(*nx), static_cast<int>(*nz), *width, *thickness, *height};
+                     "lacks its grid attributes (nx, ny, nz, width, thickness, height)");
+      gas = {static_cast<int>(*nx), static_cast<int>(*nz), *width, *thickness, *height,
+             static_cast<int>(*ny)};
     }
     snapshots_[index] = XdmfSnapshot{index, *time, dims->empty() ? 0 : (*dims)[0], gas};
   }
@@ -382,15 +387,19 @@ Result<XdmfGasGrid> ResultsWriter::write_gas_fields(const std::string& group,
                                                     const gas::GasField& f) {
   const gas::GasGrid& g = f.grid;
   if (f.voidage.size() != g.cells() || f.pressure.size() != g.cells() ||
-      f.temperature.size() != g.cells() || f.u.size() != g.x_faces() || f.w.size() != g.z_faces())
+      f.temperature.size() != g.cells() || f.u.size() != g.x_faces() || f.v.size() != g.y_faces() ||
+      f.w.size() != g.z_faces())
     return error(group, "gas fields do not match their grid of " + std::to_string(g.nx) + " × " +
-                            std::to_string(g.nz) + " cells");
-  // The staggered velocities averaged to the cell centres (y: the 2-D gas has none).
+                            std::to_string(g.ny) + " × " + std::to_string(g.nz) + " cells");
+  // The staggered velocities averaged to the cell centres (v = 0 on a grid one cell thick).
   std::vector<Vec3> velocity(g.cells());
   for (int k = 0; k < g.nz; ++k)
-    for (int i = 0; i < g.nx; ++i)
-      velocity[g.cell(i, k)] = Vec3(0.5 * (f.u[g.x_face(i, k)] + f.u[g.x_face(i + 1, k)]), 0.0,
-                                    0.5 * (f.w[g.z_face(i, k)] + f.w[g.z_face(i, k + 1)]));
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        velocity[g.cell(i, j, k)] =
+            Vec3(0.5 * (f.u[g.x_face(i, j, k)] + f.u[g.x_face(i + 1, j, k)]),
+                 0.5 * (f.v[g.y_face(i, j, k)] + f.v[g.y_face(i, j + 1, k)]),
+                 0.5 * (f.w[g.z_face(i, j, k)] + f.w[g.z_face(i, j, k + 1)]));
   const Status written = in_order(
       [&] { return file_.write(group + "/voidage", std::span<const double>(f.voidage)); },
       [&] { return file_.write(group + "/pressure", std::span<const double>(f.pressure)); },
@@ -399,13 +408,14 @@ Result<XdmfGasGrid> ResultsWriter::write_gas_fields(const std::string& group,
       },
       [&] { return file_.write(group + "/gas_velocity", std::span<const Vec3>(velocity)); },
       [&] { return file_.set_attribute(group, "nx", static_cast<std::int64_t>(g.nx)); },
+      [&] { return file_.set_attribute(group, "ny", static_cast<std::int64_t>(g.ny)); },
       [&] { return file_.set_attribute(group, "nz", static_cast<std::int64_t>(g.nz)); },
       [&] { return file_.set_attribute(group, "width", g.width); },
       [&] { return file_.set_attribute(group, "thickness", g.thickness); },
       [&] { return file_.set_attribute(group, "height", g.height); },
       [&] { return file_.flush(); });
   if (!written.ok()) return written.error();
-  return XdmfGasGrid{g.nx, g.nz, g.width, g.thickness, g.height};
+  return XdmfGasGrid{g.nx, g.nz, g.width, g.thickness, g.height, g.ny};
 }
 
 Status ResultsWriter::finish(const RunSummary& summary) {

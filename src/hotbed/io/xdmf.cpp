@@ -77,11 +77,11 @@ std::string coordinates(int cells, double length) {
 void gas_grid(std::string& out, const XdmfSnapshot& snapshot, const std::string& h5) {
   const XdmfGasGrid& g = snapshot.gas;
   const std::string group = snapshot_group(snapshot.index) + "/gas";
-  const std::string cells = std::to_string(static_cast<long long>(g.nx) * g.nz);
+  const std::string cells = std::to_string(static_cast<long long>(g.nx) * g.ny * g.nz);
   out += "      <Grid Name=\"gas_" + group.substr(11, 6) + "\" GridType=\"Uniform\">\n";
   out += "        <Time Value=\"" + exact(snapshot.time_s) + "\"/>\n";
   out += "        <Topology TopologyType=\"3DRectMesh\" Dimensions=\"" + std::to_string(g.nz + 1) +
-         " 2 " + std::to_string(g.nx + 1) + "\"/>\n";
+         " " + std::to_string(g.ny + 1) + " " + std::to_string(g.nx + 1) + "\"/>\n";
   out += "        <Geometry GeometryType=\"VXVYVZ\">\n";
   const auto axis = [&](int n, double length) {
     out += "          <DataItem Dimensions=\"" + std::to_string(n + 1) +
@@ -89,7 +89,7 @@ void gas_grid(std::string& out, const XdmfSnapshot& snapshot, const std::string&
            "</DataItem>\n";
   };
   axis(g.nx, g.width);
-  axis(1, g.thickness);
+  axis(g.ny, g.thickness);
   axis(g.nz, g.height);
   out += "        </Geometry>\n";
   struct GasField {

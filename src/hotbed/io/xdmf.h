@@ -10,10 +10,11 @@
 // "XDMF Reader" makes one vertex cell per sphere; its Xdmf3 readers load the points and arrays
 // without cells, which the Point Gaussian representation and the Glyph filter show.
 //
-// The gas is a second temporal collection: one 3DRectMesh per snapshot (nx × 1 × nz cells,
-// node coordinates given per axis, VXVYVZ, so no axis order is left to the reader) with the
-// cell attributes voidage, pressure, gas_temperature (Scalar) and gas_velocity (Vector) from
-// /snapshots/NNNNNN/gas/, stored x fastest (index i + nx k).
+// The gas is a second temporal collection: one 3DRectMesh per snapshot (nx × ny × nz cells,
+// node coordinates given per axis, VXVYVZ, so no axis order is left to the reader; Dimensions
+// are the node counts slowest first, nz+1 ny+1 nx+1) with the cell attributes voidage,
+// pressure, gas_temperature (Scalar) and gas_velocity (Vector) from /snapshots/NNNNNN/gas/,
+// stored x fastest, z slowest (index i + nx (j + ny k)).
 
 #include <cstdint>
 #include <filesystem>
@@ -29,6 +30,7 @@ namespace hotbed::io {
 struct XdmfGasGrid {
   int nx = 0, nz = 0;
   double width = 0.0, thickness = 0.0, height = 0.0;  ///< [m]
+  int ny = 1;
 };
 
 /// What the index needs to know about one snapshot.

@@ -78,7 +78,7 @@ inline long long described_particles(const InsertionParams& insertion) {
   return total;
 }
 
-/// Which of the five walls of the pseudo-2-D bed exist. The top is open.
+/// Which of the bed's five walls exist. The top is open.
 struct WallsParams {
   bool x_low = true, x_high = true;  ///< side walls x = 0 and x = width
   bool y_low = true, y_high = true;  ///< front and back plates y = 0 and y = thickness
@@ -138,9 +138,13 @@ struct GasParams {
   double inlet_velocity_ramp = 0.0;   ///< t_ramp [s]: U rises from 0 over this (gas/inlet_ramp.h)
   double inlet_temperature = 383.15;  ///< [K]
   int cells_x = 20;
+  int cells_y = 1;  ///< 1: one cell through the thickness, the bed one sphere thick
   int cells_z = 80;
   DragModel drag = DragModel::kGidaspow;
-  SideWallCondition side_walls = SideWallCondition::kNoSlip;
+  SideWallCondition side_walls = SideWallCondition::kNoSlip;  ///< x = 0 and x = width
+  /// y = 0 and y = thickness, for cells_y > 1; with one cell through the thickness the plates
+  /// exert no friction on the gas (gas/gas_solver.h).
+  SideWallCondition front_back_walls = SideWallCondition::kNoSlip;
   VoidageModel voidage_model = VoidageModel::kSlab;
   double voidage_floor = 0.3;           ///< ε clamp for the solver only
   double initial_temperature = 368.15;  ///< [K] gas in the bed at gas-on

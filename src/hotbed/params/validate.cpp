@@ -24,6 +24,10 @@ constexpr double kInsertionFractionWarning = 0.3;
 constexpr double kDensestPacking = 0.74048;
 // CFD cells narrower than this many of the largest diameters give a noisy voidage.
 constexpr double kMinCellDiameters = 2.0;
+// On a grid more than one cell thick, cells under this many diameters are refused: one sphere
+// would fill (π/6)/1.5³ = 15.5 % of a cell, and the CIC kernel (one cell wide) no longer
+// averages over several spheres (coupling/voidage_deposition.h).
+constexpr double kMinCellDiameters3D = 1.5;
 // Relative slack for comparisons of lengths that may be equal up to rounding.
 constexpr double kLengthSlack = 1e-12;
 
@@ -422,9 +426,19 @@ class Validator {
       for (const SphereGroup& g : spheres_) {
         if (std::isfinite(g.diameter)) d_max = std::max(d_max, g.diameter);
       }
+      const bool three_d = p_.gas.cells_y > 1;
       const auto check_cells = [&](const char* field, int cells, double length, const char* dir) {
         if (cells < 1 || d_max <= 0.0) return;
         const double size = length / cells;
+        if (three_d && size < kMinCellDiameters3D * d_max * (1.0 - kLengthSlack)) {
+          check_.fail(field, "gives cells " + format_approx(size) + " m " + dir + ", less than " +
+                                 format_approx(kMinCellDiameters3D) +
+                                 " diameters of the largest sphere (" + format_number(d_max) +
+                                 " m): on a grid more than one cell thick the voidage needs "
+                                 "cells larger than the spheres; use fewer cells, got " +
+                                 std::to_string(cells));
+          return;
+        }
         if (size < kMinCellDiameters * d_max * (1.0 - kLengthSlack)) {
           warn(field, "gives cells " + format_approx(size) + " m " + dir + ", less than " +
                           format_approx(kMinCellDiameters) + " diameters of the largest sphere (" +
@@ -432,7 +446,21 @@ class Validator {
         }
       };
       check_cells("gas.cells_x", p_.gas.cells_x, p_.geometry.width, "wide");
+      if (three_d) check_cells("gas.cells_y", p_.gas.cells_y, p_.geometry.thickness, "thick");
       check_cells("gas.cells_z", p_.gas.cells_z, p_.geometry.height, "high");
+    }
+    if (p_.gas.enabled && p_.gas.cells_y > 1 &&
+        p_.gas.voidage_model == VoidageModel::kMonolayer3D) {
+      check_.fail("gas.voidage_model",
+                  "VOIDAGE_MODEL_MONOLAYER_3D is the voidage of a bed one sphere thick and needs "
+                  "gas.cells_y = 1, got gas.cells_y = " +
+                      std::to_string(p_.gas.cells_y));
+    }
+    if (p_.gas.enabled && p_.gas.cells_y == 1 &&
+        p_.gas.front_back_walls == SideWallCondition::kFreeSlip) {
+      warn("gas.front_back_walls",
+           "has no effect with gas.cells_y = 1: one cell thick, the plates exert no friction on "
+           "the gas");
     }
     // Refused rather than ignored: a case that asks for it would silently run without it.
     if (p_.energy.contact_conduction) {

@@ -98,12 +98,14 @@ Status write_gas(Hdf5File& f, const SimulationState& state) {
   if (g.pressure.empty()) return {};
   const auto doubles = [](const std::vector<double>& v) { return std::span<const double>(v); };
   for (const Status& s :
-       {f.write("/gas/u", doubles(g.u)), f.write("/gas/w", doubles(g.w)),
-        f.write("/gas/pressure", doubles(g.pressure)), f.write("/gas/voidage", doubles(g.voidage)),
+       {f.write("/gas/u", doubles(g.u)), f.write("/gas/v", doubles(g.v)),
+        f.write("/gas/w", doubles(g.w)), f.write("/gas/pressure", doubles(g.pressure)),
+        f.write("/gas/voidage", doubles(g.voidage)),
         f.write("/gas/voidage_old", doubles(g.voidage_old)),
         f.write("/gas/temperature", doubles(g.temperature))})
     if (!s.ok()) return s;
   for (const Status& s : {f.set_attribute("/gas", "nx", static_cast<std::int64_t>(g.grid.nx)),
+                          f.set_attribute("/gas", "ny", static_cast<std::int64_t>(g.grid.ny)),
                           f.set_attribute("/gas", "nz", static_cast<std::int64_t>(g.grid.nz))})
     if (!s.ok()) return s;
   return {};
@@ -128,6 +130,21 @@ Status read_gas(const Hdf5File& f, SimulationState& state) {
     if (e) return *e;
   g.grid.nx = static_cast<int>(*nx);
   g.grid.nz = static_cast<int>(*nz);
+  // Checkpoints written before the grid had a y dimension hold neither ny nor v: one cell
+  // thick, v = 0 on its plates.
+  g.grid.ny = 1;
+  if (f.has_attribute("/gas", "ny")) {
+    auto ny = f.read_attribute<std::int64_t>("/gas", "ny");
+    if (!ny.ok()) return ny.error();
+    g.grid.ny = static_cast<int>(*ny);
+  }
+  if (f.exists("/gas/v")) {
+    auto v = f.read<double>("/gas/v");
+    if (!v.ok()) return v.error();
+    g.v = std::move(*v);
+  } else {
+    g.v.assign(static_cast<std::size_t>(g.grid.nx) * 2 * g.grid.nz, 0.0);
+  }
   return {};
 }
 

@@ -203,12 +203,14 @@ Status Runner::start_from_checkpoint() {
 
 Status Runner::check_gas_grid(const std::filesystem::path& path) {
   const gas::GasGrid& grid = gas_->solver().grid();
-  if (state_.gas.grid.nx != grid.nx || state_.gas.grid.nz != grid.nz ||
-      state_.gas.pressure.size() != grid.cells() || state_.gas.u.size() != grid.x_faces() ||
+  if (state_.gas.grid.nx != grid.nx || state_.gas.grid.ny != grid.ny ||
+      state_.gas.grid.nz != grid.nz || state_.gas.pressure.size() != grid.cells() ||
+      state_.gas.u.size() != grid.x_faces() || state_.gas.v.size() != grid.y_faces() ||
       state_.gas.w.size() != grid.z_faces())
     return Error{path.string() +
                  ": the checkpoint holds no gas field on this case's grid (gas.cells_x " +
-                 std::to_string(grid.nx) + ", gas.cells_z " + std::to_string(grid.nz) + ")"};
+                 std::to_string(grid.nx) + ", gas.cells_y " + std::to_string(grid.ny) +
+                 ", gas.cells_z " + std::to_string(grid.nz) + ")"};
   state_.gas.grid = grid;
   return {};
 }

@@ -23,25 +23,27 @@ double bubble_fraction(const gas::GasField& gas, double height) {
   const gas::GasGrid& g = gas.grid;
   int cells = 0, bubbles = 0;
   for (int k = 0; k < g.nz && g.cell_z(k) < height; ++k)
-    for (int i = 0; i < g.nx; ++i) {
-      ++cells;
-      if (gas.voidage[g.cell(i, k)] > kBubbleVoidage) ++bubbles;
-    }
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        ++cells;
+        if (gas.voidage[g.cell(i, j, k)] > kBubbleVoidage) ++bubbles;
+      }
   return cells > 0 ? static_cast<double>(bubbles) / cells : 0.0;
 }
 
-std::vector<double> row_means(const gas::GasGrid& g, const std::vector<double>& cell_values) {
+std::vector<double> layer_means(const gas::GasGrid& g, const std::vector<double>& cell_values) {
   std::vector<double> profile(g.nz, 0.0);
   for (int k = 0; k < g.nz; ++k) {
     double sum = 0.0;
-    for (int i = 0; i < g.nx; ++i) sum += cell_values[g.cell(i, k)];
-    profile[k] = sum / g.nx;
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) sum += cell_values[g.cell(i, j, k)];
+    profile[k] = sum / static_cast<double>(g.layer_cells());
   }
   return profile;
 }
 
 std::vector<double> voidage_profile(const gas::GasField& gas) {
-  return row_means(gas.grid, gas.voidage);
+  return layer_means(gas.grid, gas.voidage);
 }
 
 BedStats compute_bed_stats(const particles::ParticleStore& p, const gas::GasField& gas,

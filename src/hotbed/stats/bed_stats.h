@@ -9,7 +9,7 @@
 //                        sphere centres (the surface of a uniform bed of height H has z̄ = H/2,
 //                        so a few splashed spheres move it little)                   [m]
 //   bubble_fraction      share of the cells with centre below bed_height whose ε > 0.8  [-]
-//   voidage_profile      mean ε of each cell row, bottom to top                         [-]
+//   voidage_profile      mean ε of each cell layer (over x–y), bottom to top [-]
 //
 // ΔP itself (inlet minus outlet, net of the gas head) comes from the gas module.
 
@@ -41,10 +41,10 @@ double bed_height(const particles::ParticleStore& p);
 /// Share of the cells below `height` [m] with ε > kBubbleVoidage; 0 when no cell is below.
 double bubble_fraction(const gas::GasField& gas, double height);
 
-/// The mean of a cell field over each cell row, k = 0 (bottom) … nz − 1.
-std::vector<double> row_means(const gas::GasGrid& grid, const std::vector<double>& cell_values);
+/// The mean of a cell field over each cell layer (its nx ny cells), k = 0 (bottom) … nz − 1.
+std::vector<double> layer_means(const gas::GasGrid& grid, const std::vector<double>& cell_values);
 
-/// Mean ε of each cell row, k = 0 (bottom) … nz − 1.
+/// Mean ε of each cell layer, k = 0 (bottom) … nz − 1.
 std::vector<double> voidage_profile(const gas::GasField& gas);
 
 /// All of the above for one frame; `pressure_drop` [Pa] from the gas module.

@@ -9,7 +9,7 @@
 namespace hotbed::stats {
 
 std::vector<double> gas_temperature_profile(const gas::GasField& gas) {
-  return row_means(gas.grid, gas.temperature);
+  return layer_means(gas.grid, gas.temperature);
 }
 
 std::vector<double> particle_temperature_profile(const gas::GasGrid& grid,
@@ -31,14 +31,15 @@ std::vector<double> particle_temperature_profile(const gas::GasGrid& grid,
 double gas_outlet_temperature(const gas::GasField& gas) {
   const gas::GasGrid& g = gas.grid;
   double flow = 0.0, carried = 0.0, plain = 0.0;
-  for (int i = 0; i < g.nx; ++i) {
-    const double t = gas.temperature[g.cell(i, g.nz - 1)];
-    const double w = std::max(0.0, gas.w[g.z_face(i, g.nz)]);
-    flow += w;
-    carried += w * t;
-    plain += t;
-  }
-  return flow > 0.0 ? carried / flow : plain / g.nx;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const double t = gas.temperature[g.cell(i, j, g.nz - 1)];
+      const double w = std::max(0.0, gas.w[g.z_face(i, j, g.nz)]);
+      flow += w;
+      carried += w * t;
+      plain += t;
+    }
+  return flow > 0.0 ? carried / flow : plain / static_cast<double>(g.layer_cells());
 }
 
 }  // namespace hotbed::stats

@@ -1,0 +1,93 @@
+// docs/validation.md §14: gas through a fixed 3-D packed bed, on a grid more than one cell
+// thick with no-slip walls on all four sides. Spheres at rest on a cubic lattice (d = 0.5 mm,
+// spacing d, ε = 1 − π/6 = 0.4764), no gravity. Away from the walls the steady momentum
+// balance is −dp/dz = K w, w = U/ε, and the Ergun branch of the Gidaspow drag gives
+//   −dp/dz = 150 μ (1−ε)² U/(ε³ d²) + 1.75 ρ (1−ε) U²/(ε³ d)      (Ergun 1952)
+// checked within 5 % at six superficial speeds from the viscous to the inertial regime
+// (Re_p = ρ U d/μ from 0.5 to 15). The walls' friction reaches about √(μ ε/K) ≈ 10 µm into
+// the bed, far less than a cell, so what the check sees is the trilinear deposition in three
+// directions, the y terms of the momentum equation and the 7-point pressure equation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "hotbed/coupling/drag_coupling.h"
+#include "hotbed/coupling/voidage_deposition.h"
+#include "hotbed/gas/gas_solver.h"
+
+using namespace hotbed;
+
+namespace {
+
+constexpr double kDiameter = 0.5e-3;  // d [m]
+constexpr double kSpacing = 0.5e-3;   // lattice spacing in x, y and z [m]; divides the cells
+constexpr double kBedTop = 0.012;     // [m], 8 cell layers
+
+// 4 × 4 × 16 cells of 1.5 mm (three spacings) over 6 × 6 × 24 mm.
+gas::GasGrid grid() { return gas::GasGrid{4, 16, 0.006, 0.024, 0.006, 4}; }
+
+particles::ParticleStore lattice_bed(const gas::GasGrid& g) {
+  particles::ParticleStore p;
+  for (double z = 0.5 * kSpacing; z < kBedTop; z += kSpacing)
+    for (double y = 0.5 * kSpacing; y < g.thickness; y += kSpacing)
+      for (double x = 0.5 * kSpacing; x < g.width; x += kSpacing)
+        p.add(Vec3(x, y, z), Vec3::Zero(), Vec3::Zero(), 0.5 * kDiameter, 920.0, 300.0, 0);
+  return p;
+}
+
+double ergun_gradient(double eps, double u, double rho, double mu) {
+  const double e3 = eps * eps * eps;
+  return 150.0 * (1 - eps) * (1 - eps) * mu * u / (e3 * kDiameter * kDiameter) +
+         1.75 * rho * (1 - eps) * u * u / (e3 * kDiameter);
+}
+
+}  // namespace
+
+TEST(ErgunFixedBed3D, PressureGradientMatchesErgunFromViscousToInertial) {
+  const gas::GasGrid g = grid();
+  particles::ParticleStore bed = lattice_bed(g);
+  const gas::GasProperties air{0.9213, 1.85e-5, 0.029, 1800.0};
+  const double eps = 1.0 - std::numbers::pi / 6.0;
+
+  for (double u : {0.02, 0.05, 0.1, 0.2, 0.4, 0.6}) {
+    gas::GasSolverSettings s;
+    s.inlet_superficial_velocity = u;
+    s.gravity = Vec3::Zero();
+    s.side_walls = params::SideWallCondition::kNoSlip;
+    s.front_back_walls = params::SideWallCondition::kNoSlip;
+    gas::GasSolver solver(g, air, s);
+    gas::GasField f = solver.initial_field();
+    coupling::deposit_voidage(g, bed, f.voidage);
+    f.voidage_old = f.voidage;
+    // Uniform in every cell of the bed's lower seven layers, walls and corners included.
+    for (int k = 0; k < 7; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i)
+          ASSERT_NEAR(f.voidage[g.cell(i, j, k)], eps, 1e-12) << i << "," << j << "," << k;
+
+    coupling::DragCoupling drag(g, air.density, air.viscosity, params::DragModel::kGidaspow, 0.3);
+    for (int step = 0; step < 300; ++step) {
+      drag.freeze(f, bed);
+      ASSERT_TRUE(solver.step(f, drag.exchange(bed, 0.0), 1e-4).ok());
+    }
+
+    // Gradient between layers 1 and 6, mean over the layer (the bed's top layer is 7).
+    double gradient = 0.0;
+    for (std::size_t c = 0; c < g.layer_cells(); ++c) {
+      const std::size_t low = c + g.layer_cells(), high = c + 6 * g.layer_cells();
+      gradient += -(f.pressure[high] - f.pressure[low]) / (5.0 * g.dz());
+    }
+    gradient /= static_cast<double>(g.layer_cells());
+    const double expected = ergun_gradient(eps, u, air.density, air.viscosity);
+    std::printf("U = %.2f m/s (Re_p %.1f): -dp/dz = %.6g Pa/m, Ergun %.6g Pa/m, ratio %.5f\n", u,
+                air.density * u * kDiameter / air.viscosity, gradient, expected,
+                gradient / expected);
+    EXPECT_NEAR(gradient / expected, 1.0, 0.05)
+        << "U = " << u << " m/s: " << gradient << " Pa/m, Ergun " << expected << " Pa/m";
+    // A corner cell's gas moves as the centre's: the walls' friction does not reach a cell.
+    EXPECT_NEAR(f.w[g.z_face(0, 0, 4)], u / eps, 1e-3 * u) << "corner";
+    EXPECT_NEAR(f.w[g.z_face(1, 2, 4)], u / eps, 1e-3 * u) << "inside";
+  }
+}
