@@ -10,7 +10,10 @@ points below 90 % of the plateau) reaches the plateau: the mean ΔP of the falli
 overshoot of lifting a packed bed against its walls (and the start-up of each velocity step).
 
 usage: umf_curve.py HOTBED_CLI SOURCE_DIR OUT_DIR [--segment 0.2] [--threads 2] [--analyse-only]
-                   [--set FIELD=VALUE ...]
+                   [--set FIELD=VALUE ...] [--case reference_bed_3d.json --rising 0.1,0.2,…
+                   --falling …,0.1 --plateau-from 0.45 --tolerance 0.05]
+--case names another bed of cases/validation/ (the 3-D reference bed, docs/validation.md §15);
+its speeds, the plateau's start and the tolerance on plateau/(W/A) go with it.
 --set passes case overrides to every segment, e.g. --set gas.voidage_model=VOIDAGE_MODEL_MONOLAYER_3D
 for the curve with the monolayer's 3-D voidage.
 Fails (exit 1) when the plateau is not within 10 % of the bed weight per area or the measured
@@ -36,12 +39,15 @@ SAUTER = 0.922e-3   # m
 MU, RHO = 1.85e-5, 0.9213  # Pa s, kg/m³: the case's gas (table viscosity, ideal gas at 110 °C)
 
 
-def run_segments(cli, case, out, segment, threads, overrides=()):
+def speeds_list(text):
+    return [float(u) for u in text.split(",")]
+
+
+def run_segments(cli, case, out, segment, threads, overrides=(), speeds=RISING + FALLING):
     """One `hotbed run` per velocity, each in its own folder: the first settles the bed, each
     later one starts from the state the one before left (spheres and gas,
     start_state.checkpoint_path; a restart may not change the velocity). Returns the speeds and
     the segments' results files, in order."""
-    speeds = RISING + FALLING
     results, previous = [], None
     for k, u in enumerate(speeds):
         run_dir = os.path.join(out, "run", f"segment_{k:02d}")
@@ -83,16 +89,26 @@ def main():
                         help="a case override for every segment (repeatable)")
     parser.add_argument("--analyse-only", action="store_true",
                         help="use OUT_DIR/run/results.h5 of an earlier run")
+    parser.add_argument("--case", default="reference_bed_fluidization.json",
+                        help="a case of cases/validation/")
+    parser.add_argument("--rising", type=speeds_list, default=RISING)
+    parser.add_argument("--falling", type=speeds_list, default=FALLING)
+    parser.add_argument("--plateau-from", type=float, default=PLATEAU_FROM)
+    parser.add_argument("--tolerance", type=float, default=0.10,
+                        help="on plateau/(W/A) - 1")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    case = os.path.join(args.source, "cases", "validation", "reference_bed_fluidization.json")
+    case = os.path.join(args.source, "cases", "validation", args.case)
+    with open(case) as f:
+        spec = json.load(f)
+    rising, falling = args.rising, args.falling
     if args.analyse_only:
-        speeds = RISING + FALLING
+        speeds = rising + falling
         results = [os.path.join(args.out, "run", f"segment_{k:02d}", "results.h5")
                    for k in range(len(speeds))]
     else:
         speeds, results = run_segments(args.cli, case, args.out, args.segment, args.threads,
-                                       args.overrides)
+                                       args.overrides, rising + falling)
 
     rows, weights = [], []
     for k, (u, path) in enumerate(zip(speeds, results)):
@@ -107,7 +123,7 @@ def main():
         weights.append(np.nanmedian(dp / ratio))
         # The last two thirds of the segment: the start-up of the new velocity is over.
         window = t > t[-1] - 2 * args.segment / 3 + 1e-9
-        rows.append((u, "rising" if k < len(RISING) else "falling", float(np.mean(dp[window])),
+        rows.append((u, "rising" if k < len(rising) else "falling", float(np.mean(dp[window])),
                      float(np.mean(height[window]))))
     weight = float(np.median(weights))  # W/A [Pa] of this bed
     with open(os.path.join(args.out, "umf_curve.csv"), "w", newline="") as out:
@@ -116,7 +132,7 @@ def main():
         w.writerows(rows)
 
     plateau = float(np.mean([r[2] for r in rows
-                             if r[1] == "falling" and r[0] >= PLATEAU_FROM - 1e-9]))
+                             if r[1] == "falling" and r[0] >= args.plateau_from - 1e-9]))
     fixed = [(r[0], r[2]) for r in rows if r[1] == "falling" and r[2] < 0.9 * plateau]
     us = np.array([x[0] for x in fixed])
     dps = np.array([x[1] for x in fixed])
@@ -124,8 +140,10 @@ def main():
     a, b = coef
     umf = (-a + math.sqrt(a * a + 4 * b * plateau)) / (2 * b) if b > 0 else plateau / a
     # Packed-bed voidage from the settled height: solid volume over the box below it.
-    solid = 2500 * math.pi / 6 * (1e-3 ** 3 + 0.8e-3 ** 3)
-    eps = 1 - solid / (0.06 * 0.001 * packed)
+    solid = sum(s["count"] * math.pi / 6 * s["diameter_m"] ** 3
+                for s in spec["particles"]["species"])
+    geometry = spec["geometry"]
+    eps = 1 - solid / (geometry["width_m"] * geometry["thickness_m"] * packed)
     umf_ergun = ergun_umf(weight, packed, eps)
 
     import matplotlib
@@ -139,15 +157,21 @@ def main():
     ax.axhline(plateau, color="gray", lw=0.8, ls="--", label=f"plateau (falling) {plateau:.1f} Pa")
     grid = np.linspace(0, umf, 50)
     ax.plot(grid, a * grid + b * grid ** 2, ":", color="gray", label="fixed-bed fit (falling)")
-    marks = ((PAPER_UMF, "paper", "tab:red", 0.04), (WEN_YU_UMF, "Wen–Yu", "tab:green", 0.45),
-             (umf_ergun, "model Ergun", "tab:purple", 0.04), (umf, "measured", "tab:blue", 0.45))
+    marks = ((WEN_YU_UMF, "Wen–Yu", "tab:green", 0.45), (umf_ergun, "model Ergun", "tab:purple",
+             0.04), (umf, "measured", "tab:blue", 0.45))
+    if args.case == "reference_bed_fluidization.json":  # the paper's bed, one sphere thick
+        marks = ((PAPER_UMF, "paper", "tab:red", 0.04),) + marks
     for value, text, color, height in marks:  # neighbours labelled at two heights
         ax.axvline(value, color=color, lw=0.9, ls="-.")
         ax.text(value, height * weight, f" {text} {value:.3f}", rotation=90, color=color,
                 va="bottom", fontsize=8)
     ax.set_xlabel("superficial gas velocity U [m/s]")
     ax.set_ylabel("pressure drop ΔP [Pa]")
-    ax.set_title("Reference bed: ΔP–U, 5000 PE spheres, 0.06 m × 1 mm")
+    spheres = sum(s["count"] for s in spec["particles"]["species"])
+    cells_y = spec["gas"].get("cells_y", 1)
+    ax.set_title(f"{spec['name']}: ΔP–U, {spheres} PE spheres, "
+                 f"{geometry['width_m'] * 1e3:g} × {geometry['thickness_m'] * 1e3:g} mm"
+                 + (f", {cells_y} cells thick" if cells_y > 1 else ""))
     ax.set_ylim(0, 1.25 * max(weight, max(r[2] for r in rows)))
     ax.legend(loc="lower right", fontsize=8)
     fig.tight_layout()
@@ -157,7 +181,9 @@ def main():
                "packed_voidage": eps, "umf_measured_m_per_s": umf, "umf_ergun_m_per_s": umf_ergun,
                "umf_paper_m_per_s": PAPER_UMF, "umf_wen_yu_m_per_s": WEN_YU_UMF}
     print(json.dumps(summary))
-    ok = abs(plateau / weight - 1) < 0.10 and 0.1 < umf < 0.6
+    ok = abs(plateau / weight - 1) < args.tolerance and 0.1 < umf < 0.6
+    if args.case != "reference_bed_fluidization.json":  # against the model's own Ergun
+        ok = ok and abs(umf / umf_ergun - 1) <= 0.10
     sys.exit(0 if ok else 1)
 
 

@@ -151,6 +151,37 @@ TEST(CaseToParams, AnInletRampIsTakenAndWrittenBack) {
   EXPECT_DOUBLE_EQ(to_spec(*p).gas().inlet_velocity_ramp_s(), 0.5);
 }
 
+// The 3-D cases: their grid and plates are taken and written back; a grid one cell thick
+// writes neither field, so its stored case (and hash) stays what it was.
+TEST(CaseToParams, TheThreeDimensionalCasesKeepTheirGrid) {
+  for (const char* name : {"bed3d_demo.json", "paper3d_110C.json"}) {
+    const auto c = prepare_case(kCases / name);
+    ASSERT_TRUE(c) << name << ": " << c.error().to_string();
+    // paper3d_110C runs at the study's step, 4e-6 s (docs/paper.md §2), which the validator
+    // advises against for the 0.8 mm pairs; nothing else is warned.
+    const std::string allowed =
+        std::string(name) == "paper3d_110C.json" ? "numerics.dem_time_step_s" : "";
+    for (const FieldError& w : c->warnings) {
+      EXPECT_EQ(w.field, allowed) << name << ": " << w.message;
+    }
+    EXPECT_GT(c->params.gas.cells_y, 1) << name;
+    EXPECT_EQ(c->params.gas.front_back_walls, params::SideWallCondition::kNoSlip) << name;
+    const v1::CaseSpec back = to_spec(c->params);
+    EXPECT_EQ(back.gas().cells_y(), c->params.gas.cells_y) << name;
+    EXPECT_EQ(back.gas().front_back_walls(), v1::SIDE_WALL_CONDITION_NO_SLIP) << name;
+  }
+  const auto demo = prepare_case(kCases / "demo.json");
+  ASSERT_TRUE(demo);
+  EXPECT_EQ(demo->params.gas.cells_y, 1);
+  EXPECT_FALSE(to_spec(demo->params).gas().has_cells_y());
+  const auto zero = to_params(json_case(R"({"particles": {"species": [{"count": 4}]},
+                                            "gas": {"cells_y": 0, "front_back_walls": 9}})"),
+                              {});
+  ASSERT_FALSE(zero);
+  EXPECT_TRUE(find(zero.error(), "gas.cells_y")) << zero.error().to_string();
+  EXPECT_TRUE(find(zero.error(), "gas.front_back_walls")) << zero.error().to_string();
+}
+
 TEST(CaseToParams, WallFrictionFollowsFrictionUnlessSet) {
   const auto a = to_params(
       json_case(R"({"particles": {"species": [{"count": 4}]}, "contact": {"friction": 0}})"), {});

@@ -8,6 +8,7 @@
 //   - Continuity holds per cell after steps with a voidage that varies in x, y and z.
 //   - The gas energy on such a grid: a uniform temperature stays uniform, and the enthalpy
 //     ledger closes every step to round-off, as one cell thick.
+//   - A jet through part of the distributor blows through its own faces only and keeps both.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include "hotbed/energy/gas_energy_solver.h"
 #include "hotbed/energy/gas_face_flux.h"
 #include "hotbed/gas/gas_solver.h"
+#include "hotbed/gas/inlet_jet.h"
 
 using namespace hotbed;
 using namespace hotbed::gas;
@@ -214,4 +216,66 @@ TEST(GasEnergy3D, UniformTemperatureStaysUniformAndTheLedgerCloses) {
     EXPECT_NEAR(s.inflow_j, gas.density * gas.heat_capacity * kU * inlet_area * kTin * kDt,
                 1e-13 * s.inflow_j);
   }
+}
+
+// A jet through the middle of the distributor (gas/inlet_jet.h): its faces get the jet's
+// velocity, the others the inlet's; continuity and the enthalpy ledger hold face by face.
+TEST(InletJet3D, BlowsThroughItsOrificeOnlyAndKeepsTheBalances) {
+  GasGrid g{6, 8, 0.018, 0.024, 0.018, 6};  // 3 mm cells
+  params::InletJetParams jet;
+  jet.enabled = true;
+  jet.x = jet.y = 0.009;
+  jet.width = 0.006;  // the four cells around the middle
+  jet.velocity = 3.0;
+  jet.start = 0.1;
+  jet.duration = 0.05;
+  const std::vector<std::size_t> faces = jet_faces(g, jet);
+  ASSERT_EQ(faces.size(), 4u);
+  for (std::size_t f : faces) {
+    const int i = static_cast<int>(f % 6), j = static_cast<int>(f / 6);
+    EXPECT_TRUE((i == 2 || i == 3) && (j == 2 || j == 3)) << f;
+  }
+  EXPECT_FALSE(jet_open(jet, 0.099));
+  EXPECT_TRUE(jet_open(jet, 0.1));
+  EXPECT_TRUE(jet_open(jet, 0.149));
+  EXPECT_FALSE(jet_open(jet, 0.151));
+  GasGrid flat{6, 8, 0.018, 0.024, 0.001};
+  EXPECT_EQ(jet_faces(flat, jet).size(), 2u) << "one cell thick, y is not looked at";
+
+  const GasProperties gas = air();
+  GasSolver solver(
+      g, gas, settings(params::SideWallCondition::kNoSlip, params::SideWallCondition::kNoSlip));
+  energy::GasEnergySolver energy(g, gas.density, gas.heat_capacity, gas.conductivity, 0.5, 400.0,
+                                 0.3);
+  const std::vector<double> profile = inlet_profile(g, 0.5, faces, jet.velocity);
+  solver.set_inlet_profile(profile);
+  energy.set_inlet_profile(profile);
+  GasField f = solver.initial_field();
+  const MomentumExchange none(g.cells());
+  for (int n = 0; n < 5; ++n) {
+    const double h0 = energy.gas_enthalpy(f);
+    move_bed(g, f, n);
+    ASSERT_TRUE(solver.step(f, none, kDt).ok());
+    const std::vector<double> r = energy::continuity_residual(f, 0.3, kDt);
+    for (double rc : r) ASSERT_LT(std::abs(rc), 1e-8 * 3.0 * g.dx() * g.dy());
+    ASSERT_TRUE(energy.step(f, {}, kDt).ok());
+    const energy::EnergyLedger& s = energy.last_step();
+    const double inflow = gas.density * gas.heat_capacity * g.dx() * g.dy() * 400.0 * kDt *
+                          (0.5 * (36.0 - 4.0) + 3.0 * 4.0);
+    EXPECT_NEAR(s.inflow_j, inflow, 1e-13 * inflow);
+    const double closure =
+        std::abs((energy.gas_enthalpy(f) - h0) - (s.inflow_j - s.outflow_j - s.to_particles_j));
+    EXPECT_LT(closure, 1e-12 * h0);
+  }
+  for (std::size_t c = 0; c < g.layer_cells(); ++c) {
+    const bool in_jet = std::find(faces.begin(), faces.end(), c) != faces.end();
+    EXPECT_NEAR(f.w[c] * (0.5 * (std::max(f.voidage[c], 0.3) + std::max(f.voidage[c], 0.3))),
+                in_jet ? 3.0 : 0.5, 1e-12)
+        << "ε_f w = U_f at distributor face " << c;
+  }
+  // A profile of the wrong size is refused, naming the count.
+  solver.set_inlet_profile(std::vector<double>(3, 1.0));
+  const Status wrong = solver.step(f, none, kDt);
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_NE(wrong.error().message.find("(36)"), std::string::npos) << wrong.error().message;
 }

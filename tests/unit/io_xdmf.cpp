@@ -62,6 +62,18 @@ TEST(Xdmf, GasFieldsFormASecondCollectionOnARectilinearMesh) {
   EXPECT_EQ(results_xdmf(dem_only, "results.h5").find("3DRectMesh"), std::string::npos);
 }
 
+TEST(Xdmf, AGridMoreThanOneCellThickHasItsNodesInY) {
+  const hotbed::io::XdmfGasGrid grid{4, 8, 0.012, 0.009, 0.024, 3};
+  const std::vector<XdmfSnapshot> snapshots{{0, 0.0, 10, grid}};
+  const std::string text = results_xdmf(snapshots, "results.h5");
+  EXPECT_EQ(count(text, "TopologyType=\"3DRectMesh\" Dimensions=\"9 4 5\""), 1u);  // z y x
+  // The y axis: 4 nodes 0 … 9 mm.
+  EXPECT_NE(text.find("Dimensions=\"4\" NumberType=\"Float\" Precision=\"8\" Format=\"XML\">0 "),
+            std::string::npos);
+  EXPECT_NE(text.find("Dimensions=\"96\" NumberType"), std::string::npos);  // 4 × 3 × 8 cells
+  EXPECT_NE(text.find("Dimensions=\"96 3\""), std::string::npos);
+}
+
 TEST(Xdmf, TimesAreWrittenExactly) {
   const double t = 0.1 + 0.2;
   const std::vector<XdmfSnapshot> snapshots{{7, t, 1}};

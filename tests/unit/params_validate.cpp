@@ -259,5 +259,44 @@ TEST(ParamsValidate, ContactConductionIsRefused) {
   EXPECT_TRUE(validate(paper()).errors.empty()) << dump(validate(paper()));
 }
 
+// A grid more than one cell thick refuses cells under 1.5 diameters, naming the direction's
+// field; one cell thick, small cells are only warned (the paper's grid keeps running).
+TEST(ParamsValidate, AThreeDimensionalGridRefusesCellsSmallerThanTheSpheres) {
+  CaseParams p = paper();
+  p.geometry.thickness = 0.01;
+  p.gas.cells_y = 3;  // 3.3 mm through the thickness, 3 mm across and up: fine
+  EXPECT_TRUE(validate(p).errors.empty()) << dump(validate(p));
+
+  CaseParams thin = p;
+  thin.gas.cells_y = 8;  // 1.25 mm for 1 mm spheres
+  const FieldError* e = find(validate(thin).errors, "gas.cells_y");
+  ASSERT_NE(e, nullptr) << dump(validate(thin));
+  EXPECT_NE(e->message.find("got 8"), std::string::npos) << e->message;
+  EXPECT_NE(e->message.find("1.5 diameters"), std::string::npos) << e->message;
+
+  CaseParams fine = p;
+  fine.gas.cells_x = 50;  // 1.2 mm across
+  EXPECT_TRUE(find(validate(fine).errors, "gas.cells_x")) << dump(validate(fine));
+  CaseParams flat_fine = paper();
+  flat_fine.gas.cells_x = 50;
+  EXPECT_FALSE(find(validate(flat_fine).errors, "gas.cells_x"));
+  EXPECT_TRUE(find(validate(flat_fine).warnings, "gas.cells_x"));
+}
+
+TEST(ParamsValidate, TheMonolayerVoidageNeedsOneCellThrough) {
+  CaseParams p = paper();
+  p.gas.voidage_model = VoidageModel::kMonolayer3D;
+  EXPECT_FALSE(find(validate(p).errors, "gas.voidage_model"));
+  p.geometry.thickness = 0.01;
+  p.gas.cells_y = 3;
+  const FieldError* e = find(validate(p).errors, "gas.voidage_model");
+  ASSERT_NE(e, nullptr) << dump(validate(p));
+  EXPECT_NE(e->message.find("gas.cells_y = 3"), std::string::npos) << e->message;
+
+  CaseParams plates = paper();
+  plates.gas.front_back_walls = SideWallCondition::kFreeSlip;
+  EXPECT_TRUE(find(validate(plates).warnings, "gas.front_back_walls")) << dump(validate(plates));
+}
+
 }  // namespace
 }  // namespace hotbed::params

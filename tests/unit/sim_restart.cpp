@@ -135,6 +135,37 @@ TEST(Restart, WithGasEqualsTheUninterruptedRunBitForBit) {
             read<double>(rb, "/pressure_signal/pressure_drop"));
 }
 
+// The same on a grid two cells thick (6 mm, conjugate gradients for the pressure from φ = 0
+// every step, so a restart cannot start the solve elsewhere): the checkpoint carries v too.
+TEST(Restart, OnAGridMoreThanOneCellThickEqualsTheUninterruptedRunBitForBit) {
+  const auto thick = [](double duration) {
+    params::CaseParams p = small_gas_case(duration);
+    p.geometry.thickness = 0.006;
+    p.gas.cells_y = 2;
+    return p;
+  };
+  const fs::path whole = fresh_dir("gas3d_whole"), split = fresh_dir("gas3d_split");
+  ASSERT_TRUE(run_case(thick(0.008), whole).ok());
+  ASSERT_TRUE(run_case(thick(0.00395), split).ok());
+  auto resumed = run_case(thick(0.008), split, split / "checkpoint.h5");
+  ASSERT_TRUE(resumed.ok()) << resumed.error().to_string();
+  expect_same_state(whole / "checkpoint.h5", split / "checkpoint.h5");
+  const auto v = read<double>(whole / "checkpoint.h5", "/gas/v");
+  ASSERT_EQ(v.size(), 4u * 3u * 20u);
+  double v_max = 0.0;
+  for (double x : v) v_max = std::max(v_max, std::abs(x));
+  EXPECT_GT(v_max, 0.0) << "the gas moves through the thickness";
+  for (const char* field : {"/gas/u", "/gas/v", "/gas/w", "/gas/pressure", "/gas/temperature"})
+    EXPECT_EQ(read<double>(whole / "checkpoint.h5", field),
+              read<double>(split / "checkpoint.h5", field))
+        << field;
+  const auto a = read<double>(whole / "results.h5", "/timeseries/pressure_drop");
+  const auto b = read<double>(split / "results.h5", "/timeseries/pressure_drop");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k)  // NaN (no gas yet) equals NaN here
+    EXPECT_TRUE(a[k] == b[k] || (std::isnan(a[k]) && std::isnan(b[k]))) << k;
+}
+
 TEST(Restart, PressureSamplesAreTheFieldsDeltaPAtTheirTimes) {
   const fs::path dir = fresh_dir("pressure_signal");
   ASSERT_TRUE(run_case(small_gas_case(0.008), dir).ok());

@@ -17,6 +17,9 @@ for, each as NAME.png beside NAME.csv:
                              (contacts judged up to --force-time), log scale
   fig6_contact_time          contacts that ended in the --window seconds up to --contact-time-at
   fig7_fluidization          ΔP/(W/A), bubble fraction and the defluidization index against time
+  fig8_gas_<run>             for a run whose gas grid is more than one cell thick: the voidage
+                             of its last snapshot in a horizontal slice (x–y) at half the bed
+                             height and a side view (x–z) through the middle of the thickness
 
 A run that ends before a requested time contributes its last frame, and the label says so.
 """
@@ -247,6 +250,54 @@ def fig1_snapshots(runs, out, times, written):
         written += [out / f"{name}.png", out / f"{name}.csv"]
 
 
+def _gas_grid(snapshot):
+    """(nx, ny, nz, width, thickness, height) of a snapshot's gas group."""
+    a = snapshot["gas"].attrs
+    return (int(a["nx"]), int(a.get("ny", 1)), int(a["nz"]), float(a["width"]),
+            float(a["thickness"]), float(a["height"]))
+
+
+def fig8_gas(runs, out, written):
+    for run in runs:
+        if not run.snapshots:
+            continue
+        t, group = run.snapshots[-1]
+        with h5py.File(run.path, "r") as f:
+            snap = f["snapshots"][group]
+            if "gas" not in snap:
+                continue
+            nx, ny, nz, width, thickness, height = _gas_grid(snap)
+            if ny < 2:
+                continue
+            # Cells are stored x fastest, z slowest: index i + nx (j + ny k).
+            eps = np.asarray(snap["gas"]["voidage"]).reshape(nz, ny, nx)
+            bed = float(np.mean(np.asarray(snap["position"])[:, 2]))
+            k = int(np.clip(bed / (height / nz), 0, nz - 1))  # half the bed height (mean z)
+            j = ny // 2
+        fig, (top, side) = plt.subplots(1, 2, figsize=(9.0, 4.6),
+                                        gridspec_kw={"width_ratios": [1, 1]})
+        extent_xy = (0, width * 1e3, 0, thickness * 1e3)
+        image = top.imshow(eps[k], origin="lower", extent=extent_xy, vmin=0.3, vmax=1.0,
+                           cmap="viridis", aspect="equal")
+        top.set_title(f"slice z = {(k + 0.5) * height / nz * 1e3:.1f} mm")
+        top.set_xlabel("x [mm]")
+        top.set_ylabel("y [mm]")
+        side.imshow(eps[:, j, :], origin="lower", extent=(0, width * 1e3, 0, height * 1e3),
+                    vmin=0.3, vmax=1.0, cmap="viridis", aspect="equal")
+        side.set_title(f"side view, y = {(j + 0.5) * thickness / ny * 1e3:.1f} mm")
+        side.set_xlabel("x [mm]")
+        side.set_ylabel("z [mm]")
+        fig.colorbar(image, ax=[top, side], label="voidage ε", shrink=0.8)
+        fig.suptitle(f"{run.label}, t = {t:.2f} s", fontsize=9)
+        name = f"fig8_gas_{run.key}"
+        rows = [(kk, jj, ii, f"{eps[kk, jj, ii]:.6f}") for kk in range(nz) for jj in range(ny)
+                for ii in range(nx)]
+        _write_csv(out / f"{name}.csv", ["k", "j", "i", "voidage"], rows)
+        fig.savefig(out / f"{name}.png", dpi=110)
+        plt.close(fig)
+        written += [out / f"{name}.png", out / f"{name}.csv"]
+
+
 def fig2_temperature_profiles(runs, out, window, written, at=None):
     usable = [r for r in runs if "gas_temperature" in r.profiles
               and "particle_temperature" in r.profiles and r.gas_on().any()]
@@ -456,6 +507,7 @@ def report(inputs, out, *, server=None, token=None, snapshot_times=(6.0, 12.0, 3
     fig5_force_distributions(runs, out, force_time, written)
     fig6_contact_time(runs, out, contact_time_at, contact_window, written)
     fig7_fluidization(runs, out, written)
+    fig8_gas(runs, out, written)
     return written
 
 

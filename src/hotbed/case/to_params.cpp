@@ -356,6 +356,7 @@ class Converter {
     }
     HOTBED_TAKE(out.voidage_floor, g, voidage_floor);
     HOTBED_TAKE(out.initial_temperature, g, initial_temperature_k);
+    if (g.has_jet()) jet(g.jet(), out.jet);
     check_.positive("gas.viscosity_pa_s", out.viscosity);
     check_.positive("gas.conductivity_w_per_m_k", out.conductivity);
     check_.positive("gas.heat_capacity_j_per_kg_k", out.heat_capacity);
@@ -371,6 +372,20 @@ class Converter {
     check_.at_least("gas.cells_z", out.cells_z, 1);
     check_.in_interval("gas.voidage_floor", out.voidage_floor, 0.0, 1.0, true, true);
     check_.positive("gas.initial_temperature_k", out.initial_temperature);
+  }
+
+  void jet(const v1::InletJet& j, params::InletJetParams& out) {
+    out.enabled = true;
+    HOTBED_TAKE(out.x, j, x_m);
+    HOTBED_TAKE(out.y, j, y_m);
+    HOTBED_TAKE(out.width, j, width_m);
+    HOTBED_TAKE(out.velocity, j, superficial_velocity_m_per_s);
+    HOTBED_TAKE(out.start, j, start_s);
+    HOTBED_TAKE(out.duration, j, duration_s);
+    check_.positive("gas.jet.width_m", out.width);
+    check_.non_negative("gas.jet.superficial_velocity_m_per_s", out.velocity);
+    check_.non_negative("gas.jet.start_s", out.start);
+    check_.positive("gas.jet.duration_s", out.duration);
   }
 
   void energy(const v1::Energy& e, params::EnergyParams& out) {
@@ -627,6 +642,15 @@ v1::CaseSpec to_spec(const params::CaseParams& p) {
   if (p.gas.inlet_velocity_ramp > 0.0) gas->set_inlet_velocity_ramp_s(p.gas.inlet_velocity_ramp);
   if (p.gas.voidage_model == params::VoidageModel::kMonolayer3D)
     gas->set_voidage_model(v1::VOIDAGE_MODEL_MONOLAYER_3D);
+  if (p.gas.jet.enabled) {
+    v1::InletJet* jet = gas->mutable_jet();
+    jet->set_x_m(p.gas.jet.x);
+    jet->set_y_m(p.gas.jet.y);
+    jet->set_width_m(p.gas.jet.width);
+    jet->set_superficial_velocity_m_per_s(p.gas.jet.velocity);
+    jet->set_start_s(p.gas.jet.start);
+    jet->set_duration_s(p.gas.jet.duration);
+  }
 
   v1::Energy* e = s.mutable_energy();
   e->set_enabled(p.energy.enabled);

@@ -1,5 +1,5 @@
 #pragma once
-// The five walls of the pseudo-2-D bed (PHYSICS.md §2): side walls x = 0 and x = width,
+// The five walls of the bed (PHYSICS.md §2): side walls x = 0 and x = width,
 // front and back plates y = 0 and y = thickness, the distributor plate z = 0. The top is
 // open. A wall is an infinite-mass plane; a sphere touches it when its overlap
 // δ = r − (distance from the centre to the plane) is positive.

@@ -74,15 +74,23 @@ Status GasEnergySolver::step(gas::GasField& f, const std::vector<double>& uptake
 
   gas_face_fluxes(f, voidage_floor_, flux_);
   const double area_x = g.dz() * g.dy(), area_y = g.dx() * g.dz(), area_z = g.dx() * g.dy();
-  const double inlet_flux = inlet_velocity_ * area_z;  // U A_z per bottom face [m³/s]
-  const std::size_t layer = g.layer_cells();           // z-faces and cells of one layer
+  const std::size_t layer = g.layer_cells();  // z-faces and cells of one layer
+  if (!inlet_profile_.empty() && inlet_profile_.size() != layer) {
+    return Error{"inlet profile must have one velocity per distributor face (" +
+                 std::to_string(layer) + "), got " + std::to_string(inlet_profile_.size())};
+  }
+  // U A_z through distributor face c [m³/s].
+  const auto inlet_flux_of = [&](std::size_t c) {
+    return (inlet_profile_.empty() ? inlet_velocity_ : inlet_profile_[c]) * area_z;
+  };
   for (std::size_t c = 0; c < layer; ++c) {
     const double fz = flux_.z[c];
+    const double inlet_flux = inlet_flux_of(c);
     if (!(std::abs(fz - inlet_flux) <= kInletTolerance * std::abs(inlet_flux))) {
       return Error{"gas field's inlet flux ε_f w A = " + params::format_number(fz) +
                    " m³/s at face " + std::to_string(c) +
                    " is not U A = " + params::format_number(inlet_flux) + " m³/s (U = " +
-                   params::format_number(inlet_velocity_) + " m/s): not a step of this inlet"};
+                   params::format_number(inlet_flux / area_z) + " m/s): not a step of this inlet"};
     }
   }
 
@@ -128,10 +136,10 @@ Status GasEnergySolver::step(gas::GasField& f, const std::vector<double>& uptake
   }
   EnergyLedger step_ledger;
   // Inlet: U A_z at T_in into the bottom layer; outlet: the top layer's T with the signed flux.
-  const double phi_in = rc * inlet_flux * inlet_temperature_;
   const std::size_t top_layer = layer * static_cast<std::size_t>(g.nz - 1);
   const std::size_t outlet_faces = layer * static_cast<std::size_t>(g.nz);
   for (std::size_t c = 0; c < layer; ++c) {
+    const double phi_in = rc * inlet_flux_of(c) * inlet_temperature_;
     rate_[c] += phi_in;
     step_ledger.inflow_j += phi_in * dt;
     const std::size_t top = top_layer + c;

@@ -100,6 +100,9 @@ class GasEnergySolver {
   double inlet_superficial_velocity() const { return inlet_velocity_; }
   /// U [m/s] from the next step on; the gas solver's of the same step (a ramped inlet).
   void set_inlet_velocity(double u) { inlet_velocity_ = u; }
+  /// The distributor's superficial velocity face by face (gas/inlet_jet.h), as the gas solver
+  /// was given it; empty: uniform.
+  void set_inlet_profile(std::vector<double> u) { inlet_profile_ = std::move(u); }
   double voidage_floor() const { return voidage_floor_; }
   /// α = k/(ρ cp) [m²/s].
   double thermal_diffusivity() const { return conductivity_ / rho_cp_; }
@@ -109,6 +112,7 @@ class GasEnergySolver {
   double rho_cp_;  // ρ cp [J/(m³ K)]
   double conductivity_;
   double inlet_velocity_;
+  std::vector<double> inlet_profile_;  // per distributor face [m/s]; empty: uniform
   double inlet_temperature_;
   double voidage_floor_;
   EnergyLedger ledger_, last_step_;

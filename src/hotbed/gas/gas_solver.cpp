@@ -410,7 +410,10 @@ void GasSolver::predict_w(const GasField& f, double dt) {
   const std::vector<double>& u = f.u;
   const std::vector<double>& v = f.v;
   const std::vector<double>& w = f.w;
-  for (std::size_t c = 0; c < g.layer_cells(); ++c) w_star_[c] = u_in / eps_w_[c];  // inlet
+  for (std::size_t c = 0; c < g.layer_cells(); ++c) {  // inlet
+    const double u_f = inlet_profile_.empty() ? u_in : inlet_profile_[c];
+    w_star_[c] = u_f / eps_w_[c];
+  }
   for (int k = 1; k <= g.nz; ++k) {
     const bool top = k == g.nz;
     for (int j = 0; j < g.ny; ++j) {
@@ -622,6 +625,11 @@ Status GasSolver::step(GasField& field, const MomentumExchange& exchange, double
       field.w.size() != g.z_faces() || field.pressure.size() != g.cells() ||
       field.voidage.size() != g.cells() || field.voidage_old.size() != g.cells()) {
     return Error{"gas field does not match the solver's grid of " + cell_counts(g) + " cells"};
+  }
+  if (!inlet_profile_.empty() && inlet_profile_.size() != g.layer_cells()) {
+    return Error{"inlet profile must have one velocity per distributor face (" +
+                 std::to_string(g.layer_cells()) + "), got " +
+                 std::to_string(inlet_profile_.size())};
   }
   const bool particles = !exchange.coefficient.empty();
   if (particles && (exchange.coefficient.size() != g.cells() ||

@@ -111,6 +111,9 @@ class GasSolver {
   /// U [m/s] through the distributor from the next step on (a ramped inlet, gas/inlet_ramp.h);
   /// the pressure matrix does not depend on it.
   void set_inlet_velocity(double u) { settings_.inlet_superficial_velocity = u; }
+  /// The distributor's superficial velocity face by face (nx ny values, gas/inlet_jet.h) from
+  /// the next step on, in place of the uniform U; empty: uniform again.
+  void set_inlet_profile(std::vector<double> u) { inlet_profile_ = std::move(u); }
 
  private:
   struct PressureSystem;
@@ -128,6 +131,7 @@ class GasSolver {
   GasGrid grid_;
   GasProperties properties_;
   GasSolverSettings settings_;
+  std::vector<double> inlet_profile_;  // per distributor face [m/s]; empty: uniform U
 
   // Scratch, sized once: clamped cell ε (new, old); face ε, K and K V̄; ε on the cell edges
   // along y (x–z edges), along z (x–y edges) and along x (y–z edges; these two for ny > 1).

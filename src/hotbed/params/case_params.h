@@ -124,6 +124,17 @@ enum class GasProperties { kTable, kPhysicalAir };
 /// of the monolayer (coupling/monolayer_voidage.h).
 enum class VoidageModel { kSlab, kMonolayer3D };
 
+/// A jet through part of the distributor for a while (gas/inlet_jet.h): the way a single
+/// bubble is injected into a bed held at minimum fluidization.
+struct InletJetParams {
+  bool enabled = false;
+  double x = 0.0, y = 0.0;  ///< orifice centre on the distributor [m]
+  double width = 0.0;       ///< orifice side [m]: |x − x_c| ≤ w/2 (and |y − y_c| ≤ w/2)
+  double velocity = 0.0;    ///< superficial velocity through the orifice [m/s]
+  double start = 0.0;       ///< [s] after gas-on
+  double duration = 0.0;    ///< [s]
+};
+
 /// Volume-averaged gas (PHYSICS.md §3); solved by the gas module.
 struct GasParams {
   bool enabled = true;
@@ -148,6 +159,7 @@ struct GasParams {
   VoidageModel voidage_model = VoidageModel::kSlab;
   double voidage_floor = 0.3;           ///< ε clamp for the solver only
   double initial_temperature = 368.15;  ///< [K] gas in the bed at gas-on
+  InletJetParams jet;
 };
 
 enum class NusseltModel { kRanzMarshall, kGunn };

@@ -419,6 +419,37 @@ class Validator {
     }
   }
 
+  // The jet's orifice lies on the distributor and covers at least one cell's centre in x (and
+  // in y more than one cell thick), or it would blow through nothing.
+  void check_jet() {
+    const InletJetParams& jet = p_.gas.jet;
+    if (!p_.gas.enabled || !jet.enabled || !bed_valid() || !(jet.width > 0.0)) return;
+    const auto covered = [&](double centre, int cells, double length) {
+      for (int i = 0; i < cells; ++i)
+        if (std::abs((i + 0.5) * length / cells - centre) <= 0.5 * jet.width) return true;
+      return false;
+    };
+    const auto on_bed = [&](const char* field, double value, double length) {
+      if (!(value >= 0.0 && value <= length)) {
+        check_.fail(field, "must lie on the distributor, in [0, " + format_number(length) +
+                               "] m, got " + format_number(value));
+        return false;
+      }
+      return true;
+    };
+    const bool x_ok = on_bed("gas.jet.x_m", jet.x, p_.geometry.width);
+    const bool three_d = p_.gas.cells_y > 1;
+    const bool y_ok = !three_d || on_bed("gas.jet.y_m", jet.y, p_.geometry.thickness);
+    if (!x_ok || !y_ok || p_.gas.cells_x < 1 || p_.gas.cells_y < 1) return;
+    if (!covered(jet.x, p_.gas.cells_x, p_.geometry.width) ||
+        (three_d && !covered(jet.y, p_.gas.cells_y, p_.geometry.thickness))) {
+      check_.fail("gas.jet.width_m",
+                  "covers no distributor cell's centre; widen the orifice "
+                  "to at least one cell, got " +
+                      format_number(jet.width));
+    }
+  }
+
   // Parts that are on but can do nothing, and a CFD grid too fine for the particles.
   void check_couplings() {
     if (p_.gas.enabled && bed_valid()) {
@@ -449,6 +480,7 @@ class Validator {
       if (three_d) check_cells("gas.cells_y", p_.gas.cells_y, p_.geometry.thickness, "thick");
       check_cells("gas.cells_z", p_.gas.cells_z, p_.geometry.height, "high");
     }
+    check_jet();
     if (p_.gas.enabled && p_.gas.cells_y > 1 &&
         p_.gas.voidage_model == VoidageModel::kMonolayer3D) {
       check_.fail("gas.voidage_model",

@@ -1,6 +1,7 @@
 #pragma once
-// What a picture of the bed needs from a snapshot, in the x–z plane the bed is one sphere thick
-// across (docs/paper.md Fig. 1): each sphere's centre, radius and temperature, and how many
+// What a picture of the bed needs from a snapshot, seen from the front in the x–z plane
+// (docs/paper.md Fig. 1; a bed more than one sphere thick shows every sphere projected onto
+// that plane): each sphere's centre, radius and temperature, and how many
 // spheres its body holds (1 for a free sphere), so agglomerates can be told apart by size.
 // Lighter than the snapshot itself (single precision, no velocities, no gas) because it travels
 // to a browser while the run goes on.

@@ -3,6 +3,7 @@
 #include "hotbed/core/timer.h"
 #include "hotbed/coupling/monolayer_voidage.h"
 #include "hotbed/coupling/voidage_deposition.h"
+#include "hotbed/gas/inlet_jet.h"
 #include "hotbed/gas/inlet_ramp.h"
 
 namespace hotbed::sim {
@@ -15,6 +16,8 @@ GasCoupling::GasCoupling(const params::CaseParams& p)
       dem_dt_(p.numerics.dem_time_step),
       full_inlet_velocity_(p.gas.inlet_superficial_velocity),
       inlet_ramp_(p.gas.inlet_velocity_ramp),
+      jet_(p.gas.jet),
+      jet_faces_(gas::jet_faces(solver_.grid(), p.gas.jet)),
       voidage_model_(p.gas.voidage_model) {
   // A ramped inlet starts from gas at rest.
   solver_.set_inlet_velocity(gas::ramped_inlet_velocity(full_inlet_velocity_, inlet_ramp_, 0.0));
@@ -25,6 +28,15 @@ GasCoupling::GasCoupling(const params::CaseParams& p)
   const gas::GasProperties& g = solver_.properties();
   heat_.emplace(solver_.grid(), g.density, g.viscosity, g.conductivity, g.heat_capacity,
                 p.energy.nusselt, p.gas.voidage_floor, std::move(heat_capacity));
+}
+
+void GasCoupling::set_jet(double inlet, double since_gas_on) {
+  if (!jet_.enabled) return;
+  std::vector<double> profile;  // empty while the jet is shut: the uniform inlet
+  if (gas::jet_open(jet_, since_gas_on))
+    profile = gas::inlet_profile(solver_.grid(), inlet, jet_faces_, jet_.velocity);
+  if (energy_) energy_->set_inlet_profile(profile);
+  solver_.set_inlet_profile(std::move(profile));
 }
 
 double GasCoupling::particle_enthalpy(const SimulationState& s) const {
@@ -58,6 +70,7 @@ Status GasCoupling::gas_step(SimulationState& s, bool first, double since_gas_on
       gas::ramped_inlet_velocity(full_inlet_velocity_, inlet_ramp_, since_gas_on + cfd_dt_);
   solver_.set_inlet_velocity(inlet);
   if (energy_) energy_->set_inlet_velocity(inlet);
+  set_jet(inlet, since_gas_on + cfd_dt_);
   s.gas.voidage_old = s.gas.voidage;
   deposit(s);
   if (first) {

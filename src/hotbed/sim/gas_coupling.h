@@ -16,6 +16,7 @@
 // restarts bit for bit.
 
 #include <optional>
+#include <vector>
 
 #include "hotbed/core/error.h"
 #include "hotbed/coupling/drag_coupling.h"
@@ -37,7 +38,8 @@ class GasCoupling : public ParticleForcing {
   /// Deposits the particles' voidage into s.gas.voidage (statistics while the gas is off).
   void deposit(SimulationState& s) const;
   /// One CFD step (1–4 above) from `since_gas_on` [s] after gas-on; `first` for the step that
-  /// switches the gas on. The inlet velocity is the ramp's at the step's end (gas/inlet_ramp.h).
+  /// switches the gas on. The inlet velocity is the ramp's at the step's end (gas/inlet_ramp.h),
+  /// with the jet's orifice at its own velocity while it blows (gas/inlet_jet.h).
   Status gas_step(SimulationState& s, bool first, double since_gas_on);
   /// Step 5: adds every sphere's frozen drag (and heat) for one DEM sub-step.
   void add_forces(particles::ParticleStore& p) override;
@@ -73,10 +75,15 @@ class GasCoupling : public ParticleForcing {
   double dem_dt_;
   double full_inlet_velocity_;  ///< U [m/s]
   double inlet_ramp_;           ///< t_ramp [s]
+  params::InletJetParams jet_;
+  std::vector<std::size_t> jet_faces_;  ///< distributor faces under the jet's orifice
   params::VoidageModel voidage_model_;
   double gas_seconds_ = 0.0;
   double coupling_seconds_ = 0.0;
   double heat_seconds_ = 0.0;
+
+  /// The jet's profile at `since_gas_on` [s] over the inlet's `inlet` [m/s], or none.
+  void set_jet(double inlet, double since_gas_on);
 };
 
 }  // namespace hotbed::sim

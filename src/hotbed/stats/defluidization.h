@@ -11,7 +11,7 @@
 //                        or, when larger, still_pressure (stats/pressure_spread.h): the
 //                        pressure has stopped fluctuating, so what voids remain do not move
 //   immobile_bottom      mass share of the spheres in the bottom layer (centres below two cell
-//                        rows, 6 mm in the paper's grid) slower than kImmobileSpeed
+//                        layers, 6 mm in the paper's grid) slower than kImmobileSpeed
 //   agglomerated_bottom  mass share of the bottom layer's spheres that belong to agglomerates
 //   index                the mean of the four, 0 … 1
 //   bottom_temperature   mass-weighted mean temperature of the bottom layer's spheres [K], where

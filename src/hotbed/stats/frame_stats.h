@@ -26,12 +26,13 @@
 
 namespace hotbed::stats {
 
-/// Profiles over the rows of the gas grid (PHYSICS.md §7, the paper's Fig. 2).
+/// Profiles over the layers of the gas grid, each the mean over x–y (PHYSICS.md §7, the
+/// paper's Fig. 2).
 struct VerticalProfiles {
   std::vector<double> z;                     ///< cell centres above the distributor [m]
   std::vector<double> voidage;               ///< [-]
   std::vector<double> gas_temperature;       ///< [K]
-  std::vector<double> particle_temperature;  ///< [K]; NaN for a row without spheres
+  std::vector<double> particle_temperature;  ///< [K]; NaN for a layer without spheres
 };
 
 struct FrameStats {
