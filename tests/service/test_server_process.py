@@ -127,6 +127,48 @@ class ServerProcess(unittest.TestCase):
         finally:
             server.stop(signal.SIGTERM)
 
+    def test_the_3d_cases_run_through_the_server(self):
+        """bed3d_demo and paper3d_110C, shortened: their gas fields come back on the full
+        nx × ny × nz grid and their profiles are layer means."""
+        data = tempfile.mkdtemp(dir=self.tmp.name)
+        server = Server(data, free_port())
+        server.start()
+        short = {"bed3d_demo.json": ["--set", "settling.duration_s=0.02",
+                                     "--set", "numerics.duration_s=0.01",
+                                     "--set", "output.snapshot_interval_s=0.01"],
+                 "paper3d_110C.json": ["--set", "settling.enabled=false",
+                                       "--set", "numerics.duration_s=0.0004",
+                                       "--set", "output.stats_interval_s=0.0002",
+                                       "--set", "output.snapshot_interval_s=0.0004"]}
+        try:
+            for name, overrides in short.items():
+                submitted = server.cli("submit", os.path.join(SOURCE, "cases", name), *overrides)
+                self.assertEqual(submitted.returncode, 0, submitted.stderr)
+                job = submitted.stdout.split()[0]
+                watched = server.cli("watch", job)
+                self.assertEqual(watched.returncode, 0, watched.stdout + watched.stderr)
+                out = os.path.join(self.tmp.name, f"fetched-{name}")
+                fetched = server.cli("fetch", job, "-o", out)
+                self.assertEqual(fetched.returncode, 0, fetched.stderr)
+                with open(os.path.join(SOURCE, "cases", name)) as f:
+                    gas = json.load(f)["gas"]
+                with h5py.File(os.path.join(out, "results.h5"), "r") as f:
+                    self.assertEqual(f.attrs["status"], "SUCCEEDED")
+                    last = sorted(f["snapshots"])[-1]
+                    g = f["snapshots"][last]["gas"]
+                    self.assertEqual([int(g.attrs[k]) for k in ("nx", "ny", "nz")],
+                                     [gas["cells_x"], gas["cells_y"], gas["cells_z"]], name)
+                    cells = gas["cells_x"] * gas["cells_y"] * gas["cells_z"]
+                    self.assertEqual(g["voidage"].shape, (cells,), name)
+                    self.assertEqual(g["gas_velocity"].shape, (cells, 3), name)
+                    self.assertEqual(f["profiles/voidage"].shape[1], gas["cells_z"], name)
+                with open(os.path.join(out, "results.xmf")) as f:
+                    mesh = (f'Dimensions="{gas["cells_z"] + 1} {gas["cells_y"] + 1} '
+                            f'{gas["cells_x"] + 1}"')
+                    self.assertIn(mesh, f.read(), name)
+        finally:
+            server.stop(signal.SIGTERM)
+
     def test_non_loopback_listener_needs_tokens(self):
         with tempfile.TemporaryDirectory() as data:
             r = subprocess.run([SERVER, "--listen", f"0.0.0.0:{free_port()}", "--data", data],

@@ -71,7 +71,8 @@ def analyse(results):
     with h5py.File(results) as f:
         case = json.loads(f.attrs["case_json"])
         jet = case["gas"]["jet"]
-        gas_on = case["settling"]["duration_s"]
+        settling = case["settling"]
+        gas_on = settling["duration_s"] if settling.get("enabled", True) else 0.0
         width = case["geometry"]["width_m"]
         for name in sorted(f["snapshots"]):
             snap = f["snapshots"][name]
