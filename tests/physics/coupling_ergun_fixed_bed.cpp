@@ -23,6 +23,7 @@ namespace {
 constexpr double kDiameter = 0.5e-3;  // d [m]
 constexpr double kSpacing = 0.5e-3;   // lattice spacing in x, y and z [m]; divides the cells
 constexpr double kBedTop = 0.03;      // [m]
+constexpr double kBedTop3D = 0.012;   // [m], 8 cell layers of the 3-D grid
 
 gas::GasGrid grid() {
   gas::GasGrid g;
@@ -34,10 +35,13 @@ gas::GasGrid grid() {
   return g;
 }
 
-// Spheres at rest on a cubic lattice below kBedTop: two layers through the thickness.
-particles::ParticleStore lattice_bed(const gas::GasGrid& g) {
+// 4 × 4 × 16 cells of 1.5 mm (three spacings) over 6 × 6 × 24 mm.
+gas::GasGrid grid_3d() { return gas::GasGrid{4, 16, 0.006, 0.024, 0.006, 4}; }
+
+// Spheres at rest on a cubic lattice below `top`, through the thickness (two layers in 1 mm).
+particles::ParticleStore lattice_bed(const gas::GasGrid& g, double top = kBedTop) {
   particles::ParticleStore p;
-  for (double z = 0.5 * kSpacing; z < kBedTop; z += kSpacing)
+  for (double z = 0.5 * kSpacing; z < top; z += kSpacing)
     for (double x = 0.5 * kSpacing; x < g.width; x += kSpacing)
       for (double y = 0.5 * kSpacing; y < g.thickness; y += kSpacing)
         p.add(Vec3(x, y, z), Vec3::Zero(), Vec3::Zero(), 0.5 * kDiameter, 920.0, 300.0, 0);
@@ -87,5 +91,62 @@ TEST(ErgunFixedBed, PressureGradientMatchesErgunAtThreeSpeeds) {
     EXPECT_NEAR(gradient / expected, 1.0, 0.03)
         << "U = " << u << " m/s: " << gradient << " Pa/m, Ergun " << expected << " Pa/m";
     EXPECT_NEAR(f.w[g.z_face(i, 0, 5)], u / eps, 1e-6 * u) << "interstitial velocity in the bed";
+  }
+}
+
+// docs/validation.md §14: the same through a fixed 3-D packed bed, on a grid more than one cell
+// thick with no-slip walls on all four sides. Spheres at rest on a cubic lattice (d = 0.5 mm,
+// spacing d, ε = 1 − π/6 = 0.4764), no gravity. Away from the walls the steady momentum
+// balance is −dp/dz = K w, w = U/ε, and the Ergun branch of the Gidaspow drag gives
+//   −dp/dz = 150 μ (1−ε)² U/(ε³ d²) + 1.75 ρ (1−ε) U²/(ε³ d)      (Ergun 1952)
+// checked within 5 % at six superficial speeds from the viscous to the inertial regime
+// (Re_p = ρ U d/μ from 0.5 to 15). Against the drag, the walls' friction is small: on the
+// grid it slows the corner cells' gas by about 0.1 % and speeds the middle ones as much, so
+// what the check sees is the trilinear deposition in three directions, the y terms of the
+// momentum equation and the 7-point pressure equation.
+TEST(ErgunFixedBed3D, PressureGradientMatchesErgunFromViscousToInertial) {
+  const gas::GasGrid g = grid_3d();
+  particles::ParticleStore bed = lattice_bed(g, kBedTop3D);
+  const gas::GasProperties air{0.9213, 1.85e-5, 0.029, 1800.0};
+  const double eps = 1.0 - std::numbers::pi / 6.0;
+
+  for (double u : {0.02, 0.05, 0.1, 0.2, 0.4, 0.6}) {
+    gas::GasSolverSettings s;
+    s.inlet_superficial_velocity = u;
+    s.gravity = Vec3::Zero();
+    s.side_walls = params::SideWallCondition::kNoSlip;
+    s.front_back_walls = params::SideWallCondition::kNoSlip;
+    gas::GasSolver solver(g, air, s);
+    gas::GasField f = solver.initial_field();
+    coupling::deposit_voidage(g, bed, f.voidage);
+    f.voidage_old = f.voidage;
+    // Uniform in every cell of the bed's lower seven layers, walls and corners included.
+    for (int k = 0; k < 7; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i)
+          ASSERT_NEAR(f.voidage[g.cell(i, j, k)], eps, 1e-12) << i << "," << j << "," << k;
+
+    coupling::DragCoupling drag(g, air.density, air.viscosity, params::DragModel::kGidaspow, 0.3);
+    for (int step = 0; step < 300; ++step) {
+      drag.freeze(f, bed);
+      ASSERT_TRUE(solver.step(f, drag.exchange(bed, 0.0), 1e-4).ok());
+    }
+
+    // Gradient between layers 1 and 6, mean over the layer (the bed's top layer is 7).
+    double gradient = 0.0;
+    for (std::size_t c = 0; c < g.layer_cells(); ++c) {
+      const std::size_t low = c + g.layer_cells(), high = c + 6 * g.layer_cells();
+      gradient += -(f.pressure[high] - f.pressure[low]) / (5.0 * g.dz());
+    }
+    gradient /= static_cast<double>(g.layer_cells());
+    const double expected = ergun_gradient(eps, u, air.density, air.viscosity);
+    std::printf("U = %.2f m/s (Re_p %.1f): -dp/dz = %.6g Pa/m, Ergun %.6g Pa/m, ratio %.5f\n", u,
+                air.density * u * kDiameter / air.viscosity, gradient, expected,
+                gradient / expected);
+    EXPECT_NEAR(gradient / expected, 1.0, 0.05)
+        << "U = " << u << " m/s: " << gradient << " Pa/m, Ergun " << expected << " Pa/m";
+    // The interstitial velocity is U/ε in a corner cell and in the middle alike.
+    EXPECT_NEAR(f.w[g.z_face(0, 0, 4)], u / eps, 5e-3 * u / eps) << "corner";
+    EXPECT_NEAR(f.w[g.z_face(1, 2, 4)], u / eps, 5e-3 * u / eps) << "inside";
   }
 }
