@@ -4,8 +4,10 @@ rise velocity against Davidson & Harrison's u_b = 0.711 √(g D_b), the classic 
 CFD-DEM codes.
 
 The case (cases/validation/bubble_rise_3d.json): 30,000 spheres of 2 mm in a 60 × 60 mm column,
-settled, then gas at 0.6 m/s (the model's own Ergun puts U_mf at 0.62–0.70 m/s for ε_mf 0.40–
-0.42), and 0.2 s later a 6 mm jet at 4 m/s for 0.04 s through the middle of the distributor.
+settled (ε = 0.404), then gas at 0.65 m/s, about U_mf: the model's own Ergun gives 0.640 m/s
+at that voidage (0.62–0.70 m/s for ε_mf 0.40–0.42). 0.1 s later a jet of 6 m/s through a
+9 mm orifice (3 × 3 cells) in the middle of the distributor blows for 0.03 s. Below U_mf
+(0.6 m/s) a weaker jet (4 m/s, 6 mm, 0.04 s) made no bubble: the packed bed took its gas.
 Snapshots every 0.01 s hold the gas voidage of every cell.
 
 In each snapshot the bubble is the largest 6-connected set of cells with ε > 0.8 below the bed

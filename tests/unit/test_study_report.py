@@ -144,6 +144,29 @@ class StudyReport(unittest.TestCase):
         self.assertIn("no rotation", run.label)
         self.assertIn("5.0e-07", run.label)
 
+    def test_a_3d_run_gets_a_slice_and_a_side_view_of_its_gas(self):
+        # 3 × 2 × 4 cells; the voidage is 0.4 + 0.1 k + 0.01 j + 0.001 i, stored i + nx (j + ny k).
+        nx, ny, nz = 3, 2, 4
+        eps = np.array([0.4 + 0.1 * k + 0.01 * j + 0.001 * i
+                        for k in range(nz) for j in range(ny) for i in range(nx)])
+        with h5py.File(os.path.join(self.hot, "results.h5"), "a") as f:
+            last = sorted(f["snapshots"])[-1]
+            g = f["snapshots"][last].create_group("gas")
+            g["voidage"] = eps
+            for name, value in (("nx", nx), ("ny", ny), ("nz", nz)):
+                g.attrs[name] = np.int64(value)
+            for name, value in (("width", 0.03), ("thickness", 0.002), ("height", 0.008)):
+                g.attrs[name] = value
+        written = report.report([self.hot, self.cold], self.out)
+        names = {os.path.basename(str(w)) for w in written}
+        self.assertIn("fig8_gas_hot.png", names)
+        self.assertNotIn("fig8_gas_cold.png", names, "no gas grid, no figure")
+        back = {(int(r["k"]), int(r["j"]), int(r["i"])): float(r["voidage"])
+                for r in rows(os.path.join(self.out, "fig8_gas_hot.csv"))}
+        self.assertEqual(len(back), nx * ny * nz)
+        self.assertAlmostEqual(back[(3, 1, 2)], 0.4 + 0.3 + 0.01 + 0.002)
+        self.assertAlmostEqual(back[(0, 1, 0)], 0.41)
+
     def test_bad_inputs_are_refused(self):
         with self.assertRaises(FileNotFoundError):
             report.report([os.path.join(self.tmp.name, "nothing")], self.out)
