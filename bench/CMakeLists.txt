@@ -6,6 +6,11 @@ target_link_libraries(dem_reference PRIVATE hotbed_engine)
 add_executable(memory_bandwidth memory_bandwidth.cpp)
 target_link_libraries(memory_bandwidth PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(memory_bandwidth PRIVATE -O3)
+# gas_step_3d: one CFD step of the gas and its energy, as the engine takes it, on grids of
+# growing size (docs/performance.md).
+add_executable(gas_step_3d gas_step_3d.cpp)
+target_link_libraries(gas_step_3d PRIVATE hotbed_energy)
+target_compile_options(gas_step_3d PRIVATE -O3)
 # pressure_solver_3d: the pressure-correction equation on 3-D grids, factorised and iterative;
 # with hypre's BoomerAMG where libhypre-dev and MPI are installed (docs/performance.md). Not part
 # of the default build: `make -C build pressure_solver_3d`.
