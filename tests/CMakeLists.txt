@@ -67,13 +67,14 @@ add_test(NAME slow.umf_curve
 set_tests_properties(slow.umf_curve PROPERTIES LABELS slow TIMEOUT 3600)
 
 # The ΔP–U curve of the 3-D reference bed, 4000 spheres in a column 8 cells wide and 4 thick
-# (about 10 minutes on two cores): docs/validation.md §15.
+# (about 15 minutes on two cores): docs/validation.md §15.
 add_test(NAME slow.umf_curve_3d
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/umf_curve.py
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/umf_curve_3d
-                 --case reference_bed_3d.json --segment 0.15
+                 --case reference_bed_3d.json --segment 0.3
                  --rising 0.05,0.1,0.15,0.2,0.25,0.3,0.35,0.4,0.5
-                 --falling 0.4,0.35,0.3,0.25,0.2,0.15,0.1,0.05 --plateau-from 0.35 --tolerance 0.05)
+                 --falling 0.45,0.4,0.35,0.3,0.25,0.2,0.15,0.1,0.05 --plateau-from 0.35
+                 --tolerance 0.05)
 set_tests_properties(slow.umf_curve_3d PROPERTIES LABELS slow TIMEOUT 3600)
 
 # A bubble injected into a 3-D bed at minimum fluidization against Davidson–Harrison (about

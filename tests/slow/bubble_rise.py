@@ -12,10 +12,14 @@ Snapshots every 0.01 s hold the gas voidage of every cell.
 
 In each snapshot the bubble is the largest 6-connected set of cells with ε > 0.8 below the bed
 surface (the mean height of the top of the spheres' layer); its volume V is the cells' volume,
-D_b = (6 V/π)^(1/3) its equivalent diameter, z_b the centroid. The rise velocity is the slope
-of z_b over the snapshots from the bubble's detachment (its lowest cell above the second
-layer) until its top comes within 4 cells of the surface; D_b is the mean over the same
-snapshots. Fails (exit 1) when the measured velocity is not within 20 % of 0.711 √(g D_b).
+D_b = (6 V/π)^(1/3) its equivalent diameter. The rise velocity is the slope of the bubble's
+nose (the top of its highest cell), as experiments track a bubble, over the snapshots from
+its detachment (its lowest cell above the second layer) until the nose comes within 4 cells of
+the surface; D_b is the mean over the same snapshots. Fails (exit 1) when the nose's velocity
+is not within 20 % of 0.711 √(g D_b). The centroid's velocity is printed beside it: the bubble
+loses gas to the emulsion as it rises (its D_b falls from about 16 to 7 mm), its bottom
+closes faster than its nose moves, and the centroid runs ahead of the nose (docs/validation.md
+§16 has both, and their change with the ε threshold).
 The wall correction of Wallis (1.2 exp(−1.49 D_b/D_t), D_t the column width) is printed beside
 it: at D_b/D_t ≈ 0.25 it is 0.83, so the unbounded value is still the one to meet within 20 %.
 
@@ -102,7 +106,7 @@ def analyse(results):
                          "surface_m": surface, "dz": dz})
     # From detachment until the top nears the surface.
     window = [r for r in rows if r["bottom_m"] >= 2 * r["dz"] - 1e-12
-              and r["top_m"] <= r["surface_m"] - 4 * r["dz"] + 1e-12]
+              and r["top_m"] <= r["surface_m"] - 4 * r["dz"] + 1e-12]  # the nose's window
     return rows, window, width
 
 
@@ -120,17 +124,19 @@ def main():
     rows, window, column = analyse(os.path.join(args.out, "run", "results.h5"))
     with open(os.path.join(args.out, "bubble_rise.csv"), "w", newline="") as out:
         w = csv.writer(out)
-        w.writerow(["time_s", "centroid_m", "diameter_m", "in_fit"])
+        w.writerow(["time_s", "nose_m", "centroid_m", "diameter_m", "in_fit"])
         for r in rows:
-            w.writerow([f"{r['time_s']:.4f}", f"{r['centroid_m']:.5f}", f"{r['diameter_m']:.5f}",
-                        int(r in window)])
+            w.writerow([f"{r['time_s']:.4f}", f"{r['top_m']:.5f}", f"{r['centroid_m']:.5f}",
+                        f"{r['diameter_m']:.5f}", int(r in window)])
     if len(window) < 3:
         print(json.dumps({"error": "fewer than three snapshots of a detached bubble",
                           "snapshots": len(rows), "in_window": len(window)}))
         sys.exit(1)
     t = np.array([r["time_s"] for r in window])
+    nose = np.array([r["top_m"] for r in window])
     zc = np.array([r["centroid_m"] for r in window])
-    velocity = float(np.polyfit(t, zc, 1)[0])
+    velocity = float(np.polyfit(t, nose, 1)[0])
+    centroid_velocity = float(np.polyfit(t, zc, 1)[0])
     diameter = float(np.mean([r["diameter_m"] for r in window]))
     davidson = 0.711 * math.sqrt(G * diameter)
     wallis = 1.2 * math.exp(-1.49 * diameter / column) if diameter / column > 0.125 else 1.0
@@ -139,13 +145,15 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    ax.plot([r["time_s"] for r in rows], [r["centroid_m"] * 1e3 for r in rows], "o",
-            color="0.6", label="bubble centroid")
-    ax.plot(t, zc * 1e3, "o", color="tab:blue", label="detached (fitted)")
-    fit = np.polyfit(t, zc, 1)
+    ax.plot([r["time_s"] for r in rows], [r["top_m"] * 1e3 for r in rows], "o",
+            color="0.6", label="bubble nose")
+    ax.plot(t, nose * 1e3, "o", color="tab:blue", label="detached (fitted)")
+    fit = np.polyfit(t, nose, 1)
     ax.plot(t, np.polyval(fit, t) * 1e3, "-", color="tab:blue",
             label=f"fit: {velocity:.3f} m/s")
-    ax.plot(t, (zc[0] + davidson * (t - t[0])) * 1e3, "--", color="tab:red",
+    ax.plot([r["time_s"] for r in rows], [r["centroid_m"] * 1e3 for r in rows], ".",
+            color="tab:gray", label=f"centroid ({centroid_velocity:.3f} m/s detached)")
+    ax.plot(t, (nose[0] + davidson * (t - t[0])) * 1e3, "--", color="tab:red",
             label=f"0.711 √(g D_b) = {davidson:.3f} m/s (D_b {diameter * 1e3:.1f} mm)")
     ax.set_xlabel("time since gas-on [s]")
     ax.set_ylabel("height [mm]")
@@ -154,7 +162,8 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "bubble_rise.png"), dpi=120)
 
-    summary = {"rise_velocity_m_per_s": velocity, "bubble_diameter_m": diameter,
+    summary = {"rise_velocity_m_per_s": velocity, "centroid_velocity_m_per_s": centroid_velocity,
+               "bubble_diameter_m": diameter,
                "davidson_harrison_m_per_s": davidson, "ratio": velocity / davidson,
                "wallis_wall_factor": wallis, "snapshots_fitted": len(window)}
     print(json.dumps(summary))
