@@ -159,10 +159,10 @@ class StudyReport(unittest.TestCase):
                 g.attrs[name] = value
         written = report.report([self.hot, self.cold], self.out)
         names = {os.path.basename(str(w)) for w in written}
-        self.assertIn("fig8_gas_hot.png", names)
-        self.assertNotIn("fig8_gas_cold.png", names, "no gas grid, no figure")
+        self.assertIn("gas_slices_hot.png", names)
+        self.assertNotIn("gas_slices_cold.png", names, "no gas grid, no figure")
         back = {(int(r["k"]), int(r["j"]), int(r["i"])): float(r["voidage"])
-                for r in rows(os.path.join(self.out, "fig8_gas_hot.csv"))}
+                for r in rows(os.path.join(self.out, "gas_slices_hot.csv"))}
         self.assertEqual(len(back), nx * ny * nz)
         self.assertAlmostEqual(back[(3, 1, 2)], 0.4 + 0.3 + 0.01 + 0.002)
         self.assertAlmostEqual(back[(0, 1, 0)], 0.41)

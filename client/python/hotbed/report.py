@@ -17,7 +17,7 @@ for, each as NAME.png beside NAME.csv:
                              (contacts judged up to --force-time), log scale
   fig6_contact_time          contacts that ended in the --window seconds up to --contact-time-at
   fig7_fluidization          ΔP/(W/A), bubble fraction and the defluidization index against time
-  fig8_gas_<run>             for a run whose gas grid is more than one cell thick: the voidage
+  gas_slices_<run>           for a run whose gas grid is more than one cell thick: the voidage
                              of its last snapshot in a horizontal slice (x–y) at half the bed
                              height and a side view (x–z) through the middle of the thickness
 
@@ -257,7 +257,7 @@ def _gas_grid(snapshot):
             float(a["thickness"]), float(a["height"]))
 
 
-def fig8_gas(runs, out, written):
+def gas_slices(runs, out, written):
     for run in runs:
         if not run.snapshots:
             continue
@@ -289,7 +289,7 @@ def fig8_gas(runs, out, written):
         side.set_ylabel("z [mm]")
         fig.colorbar(image, ax=[top, side], label="voidage ε", shrink=0.8)
         fig.suptitle(f"{run.label}, t = {t:.2f} s", fontsize=9)
-        name = f"fig8_gas_{run.key}"
+        name = f"gas_slices_{run.key}"
         rows = [(kk, jj, ii, f"{eps[kk, jj, ii]:.6f}") for kk in range(nz) for jj in range(ny)
                 for ii in range(nx)]
         _write_csv(out / f"{name}.csv", ["k", "j", "i", "voidage"], rows)
@@ -507,7 +507,7 @@ def report(inputs, out, *, server=None, token=None, snapshot_times=(6.0, 12.0, 3
     fig5_force_distributions(runs, out, force_time, written)
     fig6_contact_time(runs, out, contact_time_at, contact_window, written)
     fig7_fluidization(runs, out, written)
-    fig8_gas(runs, out, written)
+    gas_slices(runs, out, written)
     return written
 
 
