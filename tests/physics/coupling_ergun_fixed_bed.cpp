@@ -132,11 +132,13 @@ TEST(ErgunFixedBed3D, PressureGradientMatchesErgunFromViscousToInertial) {
       ASSERT_TRUE(solver.step(f, drag.exchange(bed, 0.0), 1e-4).ok());
     }
 
-    // Gradient between layers 1 and 6, mean over the layer (the bed's top layer is 7).
+    // Gradient between layers 1 and 5, mean over the layer. The bed's top layer is 7, and the
+    // spheres of layer 6 see a voidage interpolated towards it, so their drag is lower: the
+    // face between layers 5 and 6 would take 0.4 % off the mean gradient.
     double gradient = 0.0;
     for (std::size_t c = 0; c < g.layer_cells(); ++c) {
-      const std::size_t low = c + g.layer_cells(), high = c + 6 * g.layer_cells();
-      gradient += -(f.pressure[high] - f.pressure[low]) / (5.0 * g.dz());
+      const std::size_t low = c + g.layer_cells(), high = c + 5 * g.layer_cells();
+      gradient += -(f.pressure[high] - f.pressure[low]) / (4.0 * g.dz());
     }
     gradient /= static_cast<double>(g.layer_cells());
     const double expected = ergun_gradient(eps, u, air.density, air.viscosity);
