@@ -67,7 +67,7 @@ add_test(NAME slow.umf_curve
 set_tests_properties(slow.umf_curve PROPERTIES LABELS slow TIMEOUT 3600)
 
 # The ΔP–U curve of the 3-D reference bed, 4000 spheres in a column 8 cells wide and 4 thick
-# (about 15 minutes on two cores): docs/validation.md §15.
+# (about 25 minutes on one core): docs/validation.md §15.
 add_test(NAME slow.umf_curve_3d
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/umf_curve.py
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/umf_curve_3d
@@ -78,7 +78,7 @@ add_test(NAME slow.umf_curve_3d
 set_tests_properties(slow.umf_curve_3d PROPERTIES LABELS slow TIMEOUT 3600)
 
 # A bubble injected into a 3-D bed at minimum fluidization against Davidson–Harrison (about
-# 10 minutes on two cores): docs/validation.md §16.
+# 17 minutes on one core): docs/validation.md §16.
 add_test(NAME slow.bubble_rise
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slow/bubble_rise.py
                  $<TARGET_FILE:hotbed> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bubble_rise)
