@@ -36,8 +36,8 @@
 // Boundaries:
 //   side walls (x-faces i = 0, nx)   u = 0; v, w ghost −v, −w (no-slip) or +v, +w (free-slip)
 //   front and back (y-faces j = 0, ny, ny > 1)  v = 0; u, w ghost by gas.front_back_walls
-//   inlet (z-face k = 0)             w = U/ε_f (superficial velocity U exactly), u = v = 0 at
-//                                    z = 0
+//   inlet (z-face k = 0)             w = U/ε_f (superficial velocity U exactly; a jet's U on
+//                                    its orifice, set_inlet_profile), u = v = 0 at z = 0
 //   outlet (z-face k = nz)           p = p_out at the face (φ = 0, half a cell above the top
 //                                    centres); ∂/∂z = 0 for advection and diffusion of u, v, w
 // With one cell through the thickness (ny = 1) the front and back plates exert no friction on
