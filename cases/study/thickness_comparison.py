@@ -90,9 +90,13 @@ def main():
         f.write("| t [s] | bed | agglomerates per 1000 spheres | share in agglomerates | "
                 "largest | ΔP/(W/A) | bubble fraction | mean T rise [K] |\n")
         f.write("|---|---|---|---|---|---|---|---|\n")
+        def cell(value, text):
+            return "—" if np.isnan(value) else text.format(value)
+
         for r in rows:
-            f.write(f"| {r[0]} | {r[1]} | {r[2]:.1f} | {100 * r[3]:.1f} % | {r[4]:.0f} | "
-                    f"{r[5]:.3f} | {r[6]:.3f} | {r[7]:.2f} |\n")
+            f.write(f"| {r[0]} | {r[1]} | {r[2]:.1f} | {cell(100 * r[3], '{:.1f} %')} | "
+                    f"{cell(r[4], '{:.0f}')} | {r[5]:.3f} | {r[6]:.3f} | "
+                    f"{cell(r[7], '{:.2f}')} |\n")
     print(open(args.out + ".md").read())
 
 
