@@ -32,8 +32,8 @@ void bed(const gas::GasGrid& g, int n, gas::GasField& f, gas::MomentumExchange& 
       for (int i = 0; i < g.nx; ++i) {
         const std::size_t c = g.cell(i, j, k);
         const bool inside = k < g.nz / 2;
-        f.voidage[c] = inside ? 0.45 + 0.05 * std::sin(0.3 * i + 0.2 * j + 0.1 * k + 0.05 * n)
-                              : 1.0;
+        f.voidage[c] =
+            inside ? 0.45 + 0.05 * std::sin(0.3 * i + 0.2 * j + 0.1 * k + 0.05 * n) : 1.0;
         m.coefficient[c] = inside ? 2e4 : 0.0;
         m.particle_momentum_z[c] = inside ? 2e4 * 0.01 : 0.0;
       }
@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
   gas::GasSolverSettings s;
   s.inlet_superficial_velocity = 0.75;
   gas::GasSolver solver(g, air, s);
-  energy::GasEnergySolver energy(g, air.density, air.heat_capacity, air.conductivity, 0.75,
-                                 383.15, 0.3);
+  energy::GasEnergySolver energy(g, air.density, air.heat_capacity, air.conductivity, 0.75, 383.15,
+                                 0.3);
   gas::GasField f = solver.initial_field();
   gas::MomentumExchange m(g.cells());
   const std::vector<double> uptake(g.cells(), 1e4);
