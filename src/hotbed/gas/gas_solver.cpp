@@ -20,6 +20,12 @@ inline double advection(double a, double phi_m, double phi_c, double phi_p, doub
   return a > 0.0 ? a * (phi_c - phi_m) / h : a * (phi_p - phi_c) / h;
 }
 
+// The ghost value's sign for a velocity along a wall: −1 for no-slip (zero at the wall), +1 for
+// free-slip (zero gradient across it).
+double ghost_sign(params::SideWallCondition c) {
+  return c == params::SideWallCondition::kFreeSlip ? 1.0 : -1.0;
+}
+
 GasSolverSettings case_settings(const params::CaseParams& p) {
   GasSolverSettings s;
   s.inlet_superficial_velocity = p.gas.inlet_superficial_velocity;
@@ -268,8 +274,7 @@ void GasSolver::edge_voidages() {
   for (int k = 0; k <= g.nz; ++k) {
     for (int j = 0; j < g.ny; ++j) {
       for (int i = 0; i <= g.nx; ++i)
-        eps_xz_[static_cast<std::size_t>(i + (g.nx + 1) * (j + g.ny * k))] =
-            mean_voidage(g, eps_, i - 1, i, j, j, k - 1, k);
+        edge_xz(i, j, k) = mean_voidage(g, eps_, i - 1, i, j, j, k - 1, k);
     }
   }
   if (!g.three_d()) return;
@@ -277,15 +282,13 @@ void GasSolver::edge_voidages() {
   for (int k = 0; k < g.nz; ++k) {
     for (int j = 0; j <= g.ny; ++j) {
       for (int i = 0; i <= g.nx; ++i)
-        eps_xy_[static_cast<std::size_t>(i + (g.nx + 1) * (j + (g.ny + 1) * k))] =
-            mean_voidage(g, eps_, i - 1, i, j - 1, j, k, k);
+        edge_xy(i, j, k) = mean_voidage(g, eps_, i - 1, i, j - 1, j, k, k);
     }
   }
   for (int k = 0; k <= g.nz; ++k) {
     for (int j = 0; j <= g.ny; ++j) {
       for (int i = 0; i < g.nx; ++i)
-        eps_yz_[static_cast<std::size_t>(i + g.nx * (j + (g.ny + 1) * k))] =
-            mean_voidage(g, eps_, i, i, j - 1, j, k - 1, k);
+        edge_yz(i, j, k) = mean_voidage(g, eps_, i, i, j - 1, j, k - 1, k);
     }
   }
 }
@@ -296,14 +299,7 @@ void GasSolver::predict_u(const GasField& f, double dt) {
   const double rho = properties_.density, mu = properties_.viscosity;
   const double nu = mu / rho;
   const double gx = settings_.gravity.x();
-  const double plate =
-      settings_.front_back_walls == params::SideWallCondition::kFreeSlip ? 1.0 : -1.0;
-  const auto edge_xz = [&](int i, int j, int k) {
-    return eps_xz_[static_cast<std::size_t>(i + (g.nx + 1) * (j + g.ny * k))];
-  };
-  const auto edge_xy = [&](int i, int j, int k) {
-    return eps_xy_[static_cast<std::size_t>(i + (g.nx + 1) * (j + (g.ny + 1) * k))];
-  };
+  const double plate = ghost_sign(settings_.front_back_walls);
   const std::vector<double>& u = f.u;
   const std::vector<double>& v = f.v;
   const std::vector<double>& w = f.w;
@@ -349,13 +345,7 @@ void GasSolver::predict_v(const GasField& f, double dt) {
   const double rho = properties_.density, mu = properties_.viscosity;
   const double nu = mu / rho;
   const double gy = settings_.gravity.y();
-  const double wall = settings_.side_walls == params::SideWallCondition::kFreeSlip ? 1.0 : -1.0;
-  const auto edge_xy = [&](int i, int j, int k) {
-    return eps_xy_[static_cast<std::size_t>(i + (g.nx + 1) * (j + (g.ny + 1) * k))];
-  };
-  const auto edge_yz = [&](int i, int j, int k) {
-    return eps_yz_[static_cast<std::size_t>(i + g.nx * (j + (g.ny + 1) * k))];
-  };
+  const double wall = ghost_sign(settings_.side_walls);
   const std::vector<double>& u = f.u;
   const std::vector<double>& v = f.v;
   const std::vector<double>& w = f.w;
@@ -397,16 +387,9 @@ void GasSolver::predict_w(const GasField& f, double dt) {
   const double rho = properties_.density, mu = properties_.viscosity;
   const double nu = mu / rho;
   const double gz = settings_.gravity.z();
-  const double wall = settings_.side_walls == params::SideWallCondition::kFreeSlip ? 1.0 : -1.0;
-  const double plate =
-      settings_.front_back_walls == params::SideWallCondition::kFreeSlip ? 1.0 : -1.0;
+  const double wall = ghost_sign(settings_.side_walls);
+  const double plate = ghost_sign(settings_.front_back_walls);
   const double u_in = settings_.inlet_superficial_velocity;
-  const auto edge_xz = [&](int i, int j, int k) {
-    return eps_xz_[static_cast<std::size_t>(i + (g.nx + 1) * (j + g.ny * k))];
-  };
-  const auto edge_yz = [&](int i, int j, int k) {
-    return eps_yz_[static_cast<std::size_t>(i + g.nx * (j + (g.ny + 1) * k))];
-  };
   const std::vector<double>& u = f.u;
   const std::vector<double>& v = f.v;
   const std::vector<double>& w = f.w;

@@ -138,6 +138,17 @@ class GasSolver {
   std::vector<double> eps_, eps_old_;
   std::vector<double> eps_u_, k_u_, kv_u_, eps_v_, k_v_, kv_v_, eps_w_, k_w_, kv_w_;
   std::vector<double> eps_xz_, eps_xy_, eps_yz_;
+  // ε on one edge: along y at (i dx, k dz) in layer j, along z at (i dx, j dy) in layer k, along
+  // x at (j dy, k dz) in column i.
+  double& edge_xz(int i, int j, int k) {
+    return eps_xz_[static_cast<std::size_t>(i + (grid_.nx + 1) * (j + grid_.ny * k))];
+  }
+  double& edge_xy(int i, int j, int k) {
+    return eps_xy_[static_cast<std::size_t>(i + (grid_.nx + 1) * (j + (grid_.ny + 1) * k))];
+  }
+  double& edge_yz(int i, int j, int k) {
+    return eps_yz_[static_cast<std::size_t>(i + grid_.nx * (j + (grid_.ny + 1) * k))];
+  }
   std::vector<double> u_star_, v_star_, w_star_;
   std::vector<double> a_u_, a_v_, a_w_;  // a_f = Δt/(ε_f ρ + K_f Δt) [m³ s/kg]
   std::unique_ptr<PressureSystem> system_;
